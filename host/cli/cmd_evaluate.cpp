@@ -2,6 +2,7 @@
 // every row of a CSV batch.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -83,10 +84,19 @@ std::string text_report(const FopidGains& g, ControllerKind kind, const EvalOpti
   s += fmt::format("loop: {}\n", o.loop == LoopKind::effective
                                      ? "effective, G_eff = L / (1 + L (S - 1)), L = C A E G"
                                      : "broken at the sensor, L S");
-  s += fmt::format("gain crossover (J1): {} rad/s   phase margin (J2): {} deg\n",
-                   format_number(r.wgc_rad_s), format_number(r.pm_deg));
-  s += fmt::format("phase crossover: {} rad/s   gain margin: {} dB\n", format_number(r.wpc_rad_s),
-                   format_number(r.gm_db));
+  if (std::isnan(r.wgc_rad_s)) {
+    s += "gain crossover (J1): none (|L| never crosses 1 on the grid)   phase margin (J2): undefined\n";
+  } else {
+    s += fmt::format("gain crossover (J1): {} rad/s   phase margin (J2): {} deg\n",
+                     format_number(r.wgc_rad_s), format_number(r.pm_deg));
+  }
+  if (std::isnan(r.wpc_rad_s)) {
+    s += fmt::format("phase crossover: none (phase never reaches -180 deg on the grid)   gain margin: {} dB\n",
+                     format_number(r.gm_db));
+  } else {
+    s += fmt::format("phase crossover: {} rad/s   gain margin: {} dB\n", format_number(r.wpc_rad_s),
+                     format_number(r.gm_db));
+  }
   s += fmt::format("minimum phase margin over all crossings: {} deg\n", format_number(r.min_pm_deg));
   for (const auto& c : r.gain_crossovers) {
     s += fmt::format("  gain crossover  w = {:.6g} rad/s  pm = {:.4f} deg\n", c.w_rad_s, c.pm_deg);
@@ -149,8 +159,14 @@ std::string csv_scalar(const ScalarValue& v) {
       v);
 }
 
+// Rows are evaluated in the continuous model, or as deployed when `discrete` (accuracy figures off).
 std::string run_batch(const EvaluateArgs& a, ControllerKind kind, const AvrPlantParams& plant,
-                      const EvalOptions& o) {
+                      const EvalOptions& o, bool discrete) {
+  realize::DiscreteOptions d;
+  if (discrete) {
+    d = to_discrete_options(a.discrete);
+    d.accuracy = false;
+  }
   std::ifstream in(a.batch, std::ios::binary);
   if (!in) throw UsageError(fmt::format("--batch: cannot read '{}'", a.batch));
   const std::vector<std::string> want =
@@ -180,7 +196,7 @@ std::string run_batch(const EvaluateArgs& a, ControllerKind kind, const AvrPlant
       std::vector<double> v;
       for (const auto& f : fields) v.push_back(parse_number(f, where));
       const FopidGains g = gains_from(v, kind, where);
-      const EvalReport r = evaluate(g, plant, o);
+      const EvalReport r = discrete ? realize::evaluate_discrete(g, plant, o, d).report : evaluate(g, plant, o);
       for (const auto& [k, val] : report_scalars(r, o.step)) row += "," + csv_scalar(val);
       row += ",";
     } catch (const std::exception& e) {
@@ -218,8 +234,7 @@ void run(const EvaluateArgs& a) {
   std::string out;
   if (!a.batch.empty()) {
     if (!a.gains.empty()) throw UsageError("use either --gains or --batch, not both");
-    if (discrete) throw UsageError("--approx discrete evaluates one design (--gains), not --batch");
-    out = run_batch(a, kind, plant, o);
+    out = run_batch(a, kind, plant, o, discrete);
   } else {
     if (a.gains.empty()) throw UsageError("--gains (or --batch) is required");
     const FopidGains g = gains_from(parse_number_list(a.gains, "--gains"), kind, "--gains");

@@ -69,7 +69,8 @@ std::string discrete_text(const realize::DiscreteEvaluation& ev, const realize::
   s += fmt::format("deployed: {} at Ts = {} s, {} discretisation, {} sample(s) of computation delay, ZOH\n",
                    realize::to_string(o.realization), o.ts_s, realize::to_string(o.method), o.delay_samples);
   s += fmt::format("sampled loop: gain crossover {} rad/s  phase margin {} deg  phase crossover {} rad/s  gain margin {} dB\n",
-                   format_number(r.wgc_rad_s), format_number(r.pm_deg), format_number(r.wpc_rad_s),
+                   format_number(r.wgc_rad_s), format_number(r.pm_deg),
+                   std::isnan(r.wpc_rad_s) ? std::string("none") : format_number(r.wpc_rad_s),
                    format_number(r.gm_db));
   s += fmt::format("sensitivity peak Ms of L S: {:.6g} at {:.6g} rad/s\n", r.ms, r.ms_w_rad_s);
   if (r.stability_checked) {

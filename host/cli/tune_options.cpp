@@ -19,7 +19,9 @@ constexpr const char* kApproxHelp =
     "fractional operators: exact = (jw)^a on the principal branch (what the paper's Table 1 "
     "describes); oustaloup = FOMCON oustafod convention, order N gives 2N+1 real zero/pole pairs on "
     "[WB, WH] with gain WH^a; refined = Xue/Chen modified Oustaloup (b = 10, d = 9). Unless "
-    "--no-split only the fractional part of each exponent is approximated";
+    "--no-split only the fractional part of each exponent is approximated; discrete = the loop as "
+    "deployed (Oustaloup order/band, roll-off, discretisation at --ts, quantised --realization, ZOH "
+    "plant, --delay samples of computation delay): the front the flashed controller achieves";
 
 }  // namespace
 
@@ -60,7 +62,7 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
                  "search box LO,HI per variable: kp,ki,kd[,lambda,mu] (default 0..10 for gains, "
                  "0..2 for orders)");
   cmd.add_option("--approx", a.approx, kApproxHelp)
-      ->check(CLI::IsMember({"exact", "oustaloup", "refined"}))
+      ->check(CLI::IsMember({"exact", "oustaloup", "refined", "discrete"}))
       ->capture_default_str();
   cmd.add_option("--order", a.order, "Oustaloup order N (1..20)")->capture_default_str();
   cmd.add_option("--band", a.band, "approximation band WB,WH in rad/s")->capture_default_str();
@@ -74,6 +76,7 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
   cmd.add_option("--max-wgc", a.max_wgc,
                  "constraint: J1 at most this (rad/s), e.g. a decade below the approximation's upper band edge")
       ->each([&a](const std::string&) { a.has_max_wgc = true; });
+  add_discrete_options(&cmd, a.discrete);
   cmd.add_flag("--quiet", a.quiet, "no progress line on stderr");
   cmd.add_option("--out", a.out, "output directory")->required();
 }
@@ -98,7 +101,9 @@ tune::TuneConfig config_from_args(const TuneArgs& a, const std::string& rng, dou
       c.upper.push_back(b[i + 1]);
     }
   }
-  c.eval.approx.method = design::approx_from_string(a.approx);
+  const bool discrete = a.approx == "discrete";
+  c.eval.approx.method = discrete ? design::Approx::oustaloup : design::approx_from_string(a.approx);
+  if (discrete) c.discrete = to_discrete_options(a.discrete);
   if (a.order < design::kMinOrder || a.order > design::kMaxOrder) {
     throw UsageError(fmt::format("--order {} is outside [{}, {}]", a.order, design::kMinOrder,
                                  design::kMaxOrder));

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "host/cli/discrete_options.hpp"
 #include "host/tune/tune_config.hpp"
 
 namespace fopid::cli {
@@ -21,6 +22,7 @@ struct TuneArgs {
   double pareto_fraction = 0.35;
   std::string bounds;
   std::string approx = "exact";
+  DiscreteArgs discrete;  // --approx discrete
   int order = 5;
   std::string band = "0.01,100";
   bool no_split = false;

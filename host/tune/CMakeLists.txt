@@ -9,6 +9,6 @@ add_library(fopid_tune STATIC
   tune_config.cpp
   tune_run.cpp)
 target_include_directories(fopid_tune PUBLIC "${FOPID_SOURCE_ROOT}")
-target_link_libraries(fopid_tune PUBLIC fopid_optim fopid_design nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(fopid_tune PUBLIC fopid_optim fopid_design fopid_realize nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(fopid_tune PRIVATE FOPID_VERSION="${PROJECT_VERSION}")
 fopid_warnings(fopid_tune)

@@ -8,15 +8,18 @@ namespace fopid::tune {
 
 AvrProblem::AvrProblem(design::ControllerKind kind, std::vector<double> lower,
                        std::vector<double> upper, design::AvrPlantParams plant,
-                       design::EvalOptions options, PracticalConstraints constraints)
+                       design::EvalOptions options, PracticalConstraints constraints,
+                       std::optional<realize::DiscreteOptions> discrete)
     : kind_(kind),
       lower_(std::move(lower)),
       upper_(std::move(upper)),
       plant_(plant),
       options_(options),
-      constraints_(constraints) {
+      constraints_(constraints),
+      discrete_(std::move(discrete)) {
   options_.stability = true;
   options_.step = false;
+  if (discrete_) discrete_->accuracy = false;  // frequency-response deviations are for reports only
 }
 
 design::FopidGains AvrProblem::gains(std::span<const double> x) const {
@@ -29,6 +32,7 @@ design::FopidGains AvrProblem::gains(std::span<const double> x) const {
 }
 
 design::EvalReport AvrProblem::report(std::span<const double> x) const {
+  if (discrete_) return realize::evaluate_discrete(gains(x), plant_, options_, *discrete_).report;
   return design::evaluate(gains(x), plant_, options_);
 }
 

@@ -14,6 +14,12 @@
 // Each term is 0 when its constraint holds, so v = 0 exactly on the feasible set, and v grows with
 // the distance from it, which gives the sort a gradient through infeasible regions.
 // An evaluation that throws (it should not inside the box) counts as v = 1e6.
+//
+// With `discrete` set (tune --approx discrete) every candidate is evaluated as deployed
+// (realize::evaluate_discrete): Oustaloup model with the integer split, derivative roll-off,
+// discretisation at Ts, coefficient quantisation, ZOH plant and the computation delay; margins from
+// the sampled loop's frequency response on (0, pi/Ts), stability from the eigenvalues of the discrete
+// closed loop. The front is then the "honest" one: what the flashed controller achieves.
 #include <optional>
 #include <span>
 #include <vector>
@@ -22,6 +28,7 @@
 #include "host/design/evaluate.hpp"
 #include "host/design/plant.hpp"
 #include "host/optim/problem.hpp"
+#include "host/realize/evaluate_discrete.hpp"
 
 namespace fopid::tune {
 
@@ -35,7 +42,8 @@ class AvrProblem final : public optim::Problem {
  public:
   AvrProblem(design::ControllerKind kind, std::vector<double> lower, std::vector<double> upper,
              design::AvrPlantParams plant, design::EvalOptions options,
-             PracticalConstraints constraints);
+             PracticalConstraints constraints,
+             std::optional<realize::DiscreteOptions> discrete = std::nullopt);
 
   std::size_t dimension() const override { return lower_.size(); }
   std::size_t objective_count() const override { return 2; }
@@ -54,6 +62,7 @@ class AvrProblem final : public optim::Problem {
   design::AvrPlantParams plant_;
   design::EvalOptions options_;
   PracticalConstraints constraints_;
+  std::optional<realize::DiscreteOptions> discrete_;
 };
 
 }  // namespace fopid::tune

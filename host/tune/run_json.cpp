@@ -42,6 +42,23 @@ nlohmann::json run_json(const TuneConfig& c, const TuneResult& r) {
       {"min_gm_db", optional_number(c.constraints.min_gm_db)},
       {"max_wgc_rad_s", optional_number(c.constraints.max_wgc_rad_s)},
   };
+  if (c.discrete) {
+    const auto& d = *c.discrete;
+    cfg["approx"] = "discrete";
+    cfg["discrete"] = {
+        {"ts_s", d.ts_s},
+        {"realization", realize::to_string(d.realization)},
+        {"method", realize::to_string(d.method)},
+        {"prewarp_rad_s", d.prewarp_rad_s},
+        {"rolloff_rad_s", d.rolloff_rad_s},
+        {"delay_samples", d.delay_samples},
+        {"error_full_scale", d.scaling.error_full_scale},
+        {"command_full_scale", d.scaling.command_full_scale},
+        {"limits", {d.limits.out_min, d.limits.out_max}},
+        {"convention",
+         "margins of the sampled loop as deployed: ZOH plant, delay_samples of computation delay, "
+         "quantised coefficients; stability from the discrete closed loop's eigenvalues"}};
+  }
   if (o.operators == optim::OperatorSet::gamultiobj) {
     cfg["cr"] = o.gamultiobj.crossover_fraction;
     cfg["elite"] = o.gamultiobj.elite_count;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include <numbers>
+
 #include "host/design/input_error.hpp"
 #include "host/optim/make_random_source.hpp"
 
@@ -34,6 +36,11 @@ std::vector<double> default_upper(design::ControllerKind kind) {
                                              : std::vector<double>{10, 10, 10, 2, 2};
 }
 
+std::vector<double> default_upper_discrete(design::ControllerKind kind) {
+  return kind == design::ControllerKind::pid ? std::vector<double>{10, 10, 10}
+                                             : std::vector<double>{10, 10, 10, 1, 1.999};
+}
+
 std::string finalise_config(TuneConfig& c) {
   const auto& names = optim::random_source_names();
   if (std::find(names.begin(), names.end(), c.rng) == names.end()) {
@@ -53,7 +60,7 @@ std::string finalise_config(TuneConfig& c) {
   if (c.threads < 1 || c.threads > 256) return "--threads must be in 1..256";
   if (c.lower.empty() && c.upper.empty()) {
     c.lower = default_lower(c.controller);
-    c.upper = default_upper(c.controller);
+    c.upper = c.discrete ? default_upper_discrete(c.controller) : default_upper(c.controller);
   }
   const std::size_t dim = c.controller == design::ControllerKind::pid ? 3 : 5;
   if (c.lower.size() != dim || c.upper.size() != dim) {
@@ -71,6 +78,29 @@ std::string finalise_config(TuneConfig& c) {
     }
     if (c.lower[j] < 0.0) return fmt::format("--bounds: {} must be >= 0", var[j]);
     if (j >= 3 && c.upper[j] > 2.0) return fmt::format("--bounds: {} must stay within [0, 2]", var[j]);
+  }
+  if (c.discrete && dim == 5) {
+    if (c.upper[3] > 1.0) {
+      return fmt::format("--bounds: --approx discrete realises lambda in [0, 1] (one integrator), got "
+                         "upper bound {}", c.upper[3]);
+    }
+    if (c.upper[4] >= 2.0) {
+      return fmt::format("--bounds: --approx discrete realises mu in [0, 2) (one differentiator), got "
+                         "upper bound {}", c.upper[4]);
+    }
+  }
+  if (c.discrete) {
+    const auto& d = *c.discrete;
+    if (!std::isfinite(d.ts_s) || !(d.ts_s > 0.0)) return fmt::format("--ts must be > 0 (got {})", d.ts_s);
+    const double nyquist_rad_s = std::numbers::pi / d.ts_s;
+    if (c.eval.approx.wh_rad_s >= nyquist_rad_s) {
+      return fmt::format("--band: upper edge {} rad/s is at or beyond Nyquist pi/Ts = {:.6g} rad/s",
+                         c.eval.approx.wh_rad_s, nyquist_rad_s);
+    }
+    if (c.eval.approx.method != design::Approx::oustaloup) {
+      return "--approx discrete realises the Oustaloup (FOMCON) approximation";
+    }
+    if (!c.eval.approx.split_integer) return "--approx discrete needs the integer split (drop --no-split)";
   }
   const auto& k = c.constraints;
   if (k.max_ms && !(std::isfinite(*k.max_ms) && *k.max_ms > 1.0)) return "--max-ms must be finite and > 1";

@@ -4,6 +4,7 @@
 // Kp, Ki, Kd in [0, 10], lambda, mu in [0, 2], exact fractional operators, the paper's plant.
 // The crossover fraction default is MATLAB's 0.8; the paper sweeps it (see `fopid-tune study`).
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct TuneConfig {
   std::string plant_file;  // recorded in run.json; empty = the paper's plant
   design::EvalOptions eval;
   PracticalConstraints constraints;
+  // tune --approx discrete: optimise the sampled loop as deployed (eval.approx gives the Oustaloup
+  // order and band of the realised controller).
+  std::optional<realize::DiscreteOptions> discrete;
   std::size_t threads = 1;
 
   static optim::Nsga2Options paper_nsga2_options();
@@ -33,6 +37,9 @@ struct TuneConfig {
 
 std::vector<double> default_lower(design::ControllerKind kind);
 std::vector<double> default_upper(design::ControllerKind kind);
+// The runtime realises one integrator and one differentiator: lambda in [0, 1], mu in [0, 2).
+// mu stops just short of 2 (s * s^0.999), the largest derivative order the runtime can realise.
+std::vector<double> default_upper_discrete(design::ControllerKind kind);
 
 // Fills empty bounds with the defaults; returns "" when the configuration is usable, else a message
 // naming the offending option (--pop, --bounds, --rng, ...).

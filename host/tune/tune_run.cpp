@@ -36,7 +36,7 @@ bool front_dominates(const std::vector<FrontRow>& front, double wgc_rad_s, doubl
 
 TuneResult run_tune(const TuneConfig& c, const ProgressFn& progress) {
   const auto t0 = std::chrono::steady_clock::now();
-  const AvrProblem problem(c.controller, c.lower, c.upper, c.plant, c.eval, c.constraints);
+  const AvrProblem problem(c.controller, c.lower, c.upper, c.plant, c.eval, c.constraints, c.discrete);
   auto rng = optim::make_random_source(c.rng, c.seed);
   if (!rng) throw std::invalid_argument("unknown random source " + c.rng);
   optim::ThreadPool pool(c.threads);

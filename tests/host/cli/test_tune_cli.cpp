@@ -123,6 +123,11 @@ TEST(CliTune, BadInputExitsTwoAndLeavesDirUntouched) {
       {"tune --cr 1.5 --out " + d.string(), "--cr"},
       {"study --rng henon,bogus --seeds 3 --out " + d.string(), "--rng"},
       {"study --seeds 1 --out " + d.string(), "--seeds"},
+      {"tune --approx discrete --bounds 0,10,0,10,0,10,0,2,0,1.9 --out " + d.string(), "lambda in [0, 1]"},
+      {"tune --approx discrete --bounds 0,10,0,10,0,10,0,1,0,2 --out " + d.string(), "mu in [0, 2)"},
+      {"tune --approx discrete --ts 0.01 --band 0.01,1000 --out " + d.string(), "Nyquist"},
+      {"tune --approx discrete --ts 0 --out " + d.string(), "--ts"},
+      {"tune --approx discrete --realization q15 --out " + d.string(), "--realization"},
   };
   for (const auto& c : cases) {
     const auto r = run(c.args);
@@ -131,6 +136,70 @@ TEST(CliTune, BadInputExitsTwoAndLeavesDirUntouched) {
     EXPECT_NE(r.err.find(c.names), std::string::npos) << c.args << " said: " << r.err;
     EXPECT_EQ(listing(d), before) << c.args;
   }
+}
+
+// tune --approx discrete: the front of the loop as deployed. Deterministic across thread counts,
+// recorded as such in run.json, and every row is what `evaluate --approx discrete --batch` (the
+// analysis command a user would run on the picked design) reports for the same gains.
+TEST(CliTune, DiscreteFrontIsTheDeployedLoopsAndDeterministic) {
+  const fs::path d = scratch();
+  const std::string common = " --approx discrete --ts 1e-3 --realization float32 --band 0.01,1000 "
+                             "--pop 30 --gen 8 --elite 4 --cr 0.2 --seed 3 --quiet --out ";
+  const auto a = run("tune --threads 1" + common + (d / "d1").string());
+  const auto b = run("tune --threads 2" + common + (d / "d2").string());
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  const std::string front = slurp(d / "d1" / "pareto.csv");
+  EXPECT_EQ(front, slurp(d / "d2" / "pareto.csv"));
+  const auto j = nlohmann::json::parse(slurp(d / "d1" / "run.json"));
+  EXPECT_EQ(j["config"]["approx"], "discrete");
+  EXPECT_EQ(j["config"]["discrete"]["realization"], "float32");
+  EXPECT_EQ(j["config"]["discrete"]["delay_samples"], 1);
+  EXPECT_DOUBLE_EQ(j["config"]["upper_bounds"][3].get<double>(), 1.0);
+
+  // Gains of the front into a batch file, evaluated by the analysis command.
+  std::istringstream csv(front);
+  std::string line;
+  std::getline(csv, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(csv, line)) {
+    std::vector<double> v;
+    std::stringstream ls(line);
+    std::string f;
+    while (std::getline(ls, f, ',')) v.push_back(std::stod(f));
+    rows.push_back(v);
+  }
+  ASSERT_GE(rows.size(), 3u);
+  // pareto.csv prints shortest round-trip decimals, so the gains pass through text unchanged.
+  std::string batch = "kp,ki,kd,lambda,mu\n";
+  std::istringstream again(front);
+  std::getline(again, line);
+  while (std::getline(again, line)) {
+    std::stringstream ls(line);
+    std::string f;
+    std::vector<std::string> cols;
+    while (std::getline(ls, f, ',')) cols.push_back(f);
+    batch += cols[2] + "," + cols[3] + "," + cols[4] + "," + cols[5] + "," + cols[6] + "\n";
+  }
+  std::ofstream(d / "batch.csv") << batch;
+  const auto e = run("evaluate --controller fopid --approx discrete --ts 1e-3 --realization float32 "
+                     "--band 0.01,1000 --batch " + (d / "batch.csv").string());
+  ASSERT_EQ(e.code, 0) << e.err;
+  std::istringstream out(e.out);
+  std::getline(out, line);
+  EXPECT_EQ(line.substr(0, line.find(",wgc")), "kp,ki,kd,lambda,mu") << line;
+  std::size_t k = 0;
+  while (std::getline(out, line) && k < rows.size()) {
+    std::stringstream ls(line);
+    std::string f;
+    std::vector<std::string> cols;
+    while (std::getline(ls, f, ',')) cols.push_back(f);
+    ASSERT_GE(cols.size(), 7u) << line;
+    EXPECT_NEAR(std::stod(cols[5]), rows[k][0], 1e-9 * rows[k][0]) << "row " << k << " wgc";
+    EXPECT_NEAR(std::stod(cols[6]), rows[k][1], 1e-9) << "row " << k << " pm";
+    ++k;
+  }
+  EXPECT_EQ(k, rows.size());
 }
 
 TEST(CliStudy, WritesStatisticsAndBoxPlot) {

@@ -3,7 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
+#include <numbers>
+#include <string>
 #include <vector>
+
+#include "host/design/plant.hpp"
+#include "host/realize/discretize.hpp"
+#include "host/realize/evaluate_discrete.hpp"
 
 #include "host/tune/paper_table1.hpp"
 
@@ -76,4 +83,73 @@ TEST(AvrProblem, PracticalConstraintsAddGradedViolation) {
   tune::PracticalConstraints ms;
   ms.max_ms = 1.0001;
   EXPECT_NEAR(fopid_problem(ms).evaluate(b1, f), (r.ms - 1.0001) / 1.0001, 1e-9);
+}
+
+// tune --approx discrete optimises the loop as deployed. Independent check by the classical
+// sampled-data approximation: below a tenth of Nyquist, ZOH plus n samples of computation delay act
+// on the continuous loop (realisable controller: Oustaloup model with the derivative roll-off) like a
+// dead time of (n + 1/2) Ts, to O((w Ts)^2). The crossover found by bisection on that continuous loop
+// must match the problem's sampled-loop crossover, and its phase margin the sampled one.
+TEST(AvrProblemDiscrete, MarginsAreTheSampledLoopsHoldAndDelayIncluded) {
+  struct Case {
+    const char* id;
+    double ts_s;
+    int delay;
+  };
+  const Case cases[] = {{"B1", 1e-3, 1}, {"C1", 1e-3, 1}, {"B2", 1e-3, 1},
+                        {"B1", 1e-4, 1}, {"C1", 1e-3, 3}, {"B2", 1e-4, 2}};
+  for (const auto& c : cases) {
+    const tune::PaperPoint* p = nullptr;
+    for (const auto& q : tune::kPaperTable1) {
+      if (std::string(q.id) == c.id) p = &q;
+    }
+    ASSERT_NE(p, nullptr);
+    design::EvalOptions o;
+    o.approx.method = design::Approx::oustaloup;
+    o.approx.order = 5;
+    o.approx.wb_rad_s = 1e-2;
+    o.approx.wh_rad_s = 1e3;
+    realize::DiscreteOptions d;
+    d.ts_s = c.ts_s;
+    d.delay_samples = c.delay;
+    d.realization = realize::Realization::float64;
+    const auto kind = p->fopid ? design::ControllerKind::fopid : design::ControllerKind::pid;
+    const std::vector<double> lo = p->fopid ? std::vector<double>{0, 0, 0, 0, 0} : std::vector<double>{0, 0, 0};
+    const std::vector<double> hi = p->fopid ? std::vector<double>{10, 10, 10, 1, 1.999} : std::vector<double>{10, 10, 10};
+    const tune::AvrProblem sampled(kind, lo, hi, {}, o, {}, d);
+    const tune::AvrProblem continuous(kind, lo, hi, {}, o, {});
+    const std::vector<double> x = p->fopid ? std::vector<double>{p->kp, p->ki, p->kd, p->lambda, p->mu}
+                                           : std::vector<double>{p->kp, p->ki, p->kd};
+    const design::EvalReport rs = sampled.report(x);
+    const design::EvalReport rc = continuous.report(x);
+    ASSERT_TRUE(rs.closed_loop_stable) << c.id;
+    ASSERT_TRUE(std::isfinite(rs.wgc_rad_s)) << c.id;
+    ASSERT_LT(rs.wgc_rad_s * c.ts_s, 0.1 * std::numbers::pi) << c.id;
+
+    const realize::ContinuousController cc =
+        realize::evaluate_discrete(sampled.gains(x), {}, o, d).continuous;
+    const design::AvrPlantParams plant{};
+    const double dead_time_s = (c.delay + 0.5) * c.ts_s;
+    const auto loop = [&](double w) {
+      const design::PlantResponse pr = design::plant_response(plant, w);
+      const std::complex<double> l =
+          realize::response(cc, w) * pr.forward * std::polar(1.0, -w * dead_time_s);
+      return l / (1.0 + l * (pr.sensor - 1.0));  // the effective loop G_eff of the design core
+    };
+    double a = 0.7 * rs.wgc_rad_s, b = 1.4 * rs.wgc_rad_s;
+    ASSERT_GT(std::abs(loop(a)), 1.0) << c.id;
+    ASSERT_LT(std::abs(loop(b)), 1.0) << c.id;
+    for (int i = 0; i < 200; ++i) {
+      const double m = std::sqrt(a * b);
+      (std::abs(loop(m)) > 1.0 ? a : b) = m;
+    }
+    const double wgc = std::sqrt(a * b);
+    const double pm_deg = 180.0 + std::arg(loop(wgc)) * 180.0 / std::numbers::pi;
+    const double wt = wgc * c.ts_s;
+    EXPECT_NEAR(rs.wgc_rad_s, wgc, 0.01 * wgc) << c.id << " Ts " << c.ts_s;
+    EXPECT_NEAR(rs.pm_deg, pm_deg, 0.2 + 30.0 * wt * wt) << c.id << " Ts " << c.ts_s;
+    // And it is not the continuous loop: the hold and the delay cost phase.
+    EXPECT_LT(rs.pm_deg, rc.pm_deg - 0.5 * dead_time_s * rc.wgc_rad_s * 180.0 / std::numbers::pi)
+        << c.id << " Ts " << c.ts_s;
+  }
 }
