@@ -84,6 +84,9 @@ std::string discrete_text(const realize::DiscreteEvaluation& ev, const realize::
                      r.step->overshoot_pct, r.step->rise_time_s, r.step->settling_time_s, r.step->final_value,
                      r.step->horizon_s);
   }
+  s += fmt::format("measurement-noise gain: max |C| above the gain crossover {:.4g} pu/pu at {:.4g} rad/s "
+                   "(a 1e-4 pu measurement step moves the command by {:.3g} pu)\n",
+                   ev.noise_gain.max_gain, ev.noise_gain.at_rad_s, 1e-4 * ev.noise_gain.max_gain);
   const auto& a = ev.accuracy;
   s += fmt::format("realised vs float64 discrete on [wb, pi/(2 Ts)]: {:.3g} dB {:.3g} deg\n",
                    a.realised_vs_float64.max_db, a.realised_vs_float64.max_deg);
@@ -116,6 +119,10 @@ nlohmann::json discrete_json(const realize::DiscreteEvaluation& ev, const realiz
   j["sampled"] = {{"wgc_rad_s", r.wgc_rad_s}, {"pm_deg", r.pm_deg},   {"wpc_rad_s", r.wpc_rad_s},
                   {"gm_db", r.gm_db},         {"ms", r.ms},           {"closed_loop_stable", r.closed_loop_stable},
                   {"spectral_radius", ev.spectral_radius}};
+  j["noise_gain"] = {{"max_gain", ev.noise_gain.max_gain},
+                     {"at_rad_s", ev.noise_gain.at_rad_s},
+                     {"convention", "max |C(e^{jwTs})| for w from the sampled gain crossover to pi/Ts, "
+                                    "command pu per measurement pu"}};
   nlohmann::json per = nlohmann::json::array();
   for (const auto& d : ev.accuracy.float64_vs_continuous_per_decade) per.push_back(dev(d));
   j["accuracy"] = {{"realised_vs_float64", dev(ev.accuracy.realised_vs_float64)},

@@ -76,6 +76,11 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
   cmd.add_option("--max-wgc", a.max_wgc,
                  "constraint: J1 at most this (rad/s), e.g. a decade below the approximation's upper band edge")
       ->each([&a](const std::string&) { a.has_max_wgc = true; });
+  cmd.add_option("--max-noise-gain", a.max_noise_gain,
+                 "constraint (--approx discrete): max |C(e^jwTs)| from the gain crossover to Nyquist, "
+                 "command pu per measurement pu; e.g. 1000 keeps a 1e-4 pu measurement LSB below "
+                 "0.1 pu of command")
+      ->each([&a](const std::string&) { a.has_max_noise_gain = true; });
   add_discrete_options(&cmd, a.discrete);
   cmd.add_flag("--quiet", a.quiet, "no progress line on stderr");
   cmd.add_option("--out", a.out, "output directory")->required();
@@ -125,6 +130,7 @@ tune::TuneConfig config_from_args(const TuneArgs& a, const std::string& rng, dou
   if (a.has_max_ms) c.constraints.max_ms = a.max_ms;
   if (a.has_min_gm_db) c.constraints.min_gm_db = a.min_gm_db;
   if (a.has_max_wgc) c.constraints.max_wgc_rad_s = a.max_wgc;
+  if (a.has_max_noise_gain) c.constraints.max_noise_gain = a.max_noise_gain;
   if (const auto msg = tune::finalise_config(c); !msg.empty()) throw UsageError(msg);
   return c;
 }

@@ -109,6 +109,17 @@ DiscreteEvaluation evaluate_discrete(const design::FopidGains& gains, const desi
                                  sp.w_rad_s, false, false, 0, kNaN, kNaN, "", m.gain_crossovers,
                                  m.phase_crossovers, std::nullopt};
 
+  {
+    const double w_from = std::isfinite(m.wgc_rad_s) ? m.wgc_rad_s : approx.wb_rad_s;
+    constexpr int kPoints = 400;
+    const double ratio = nyquist / w_from;
+    for (int k = 0; k <= kPoints; ++k) {
+      const double w = k == kPoints ? nyquist : w_from * std::pow(ratio, static_cast<double>(k) / kPoints);
+      const double g = std::abs(response(rc, w));
+      if (g > ev.noise_gain.max_gain) ev.noise_gain = {g, w};
+    }
+  }
+
   if (options.stability || options.step) {
     SampledLoopOptions so;
     so.delay_samples = delay;

@@ -37,9 +37,20 @@ struct DiscreteAccuracy {
   Deviation rolloff_vs_ideal_low;         // realisable continuous vs the design core's model
 };
 
+// Measurement-noise gain of the realised controller: max |C(e^{jwTs})| for w in [w_from, pi/Ts),
+// w_from = the sampled loop's gain crossover (or wb when it has none), on a log grid of 400 points
+// plus Nyquist itself. It is the command change, in pu, per pu of measurement change at those
+// frequencies: one LSB of the measured voltage (e.g. 1e-4 pu) moves the command by up to
+// hf_gain * LSB from one sample to the next. A FOPID with mu near 2 reaches 1e4 to 1e6.
+struct NoiseGain {
+  double max_gain = 0.0;  // pu of command per pu of measurement
+  double at_rad_s = 0.0;
+};
+
 struct DiscreteEvaluation {
   design::EvalReport report;  // margins of the sampled loop, stability of the discrete loop
   double spectral_radius = 0.0;
+  NoiseGain noise_gain;
   ContinuousController continuous;
   DiscreteController float64_design;
   QuantizedDesign quantized;

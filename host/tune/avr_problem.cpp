@@ -36,8 +36,11 @@ design::EvalReport AvrProblem::report(std::span<const double> x) const {
   return design::evaluate(gains(x), plant_, options_);
 }
 
-double AvrProblem::violation(const design::EvalReport& r) const {
+double AvrProblem::violation(const design::EvalReport& r, double noise_gain) const {
   double v = 0.0;
+  if (constraints_.max_noise_gain && noise_gain > *constraints_.max_noise_gain) {
+    v += std::log10(noise_gain / *constraints_.max_noise_gain);
+  }
   if (!r.closed_loop_stable) v += 1.0 + std::max(0, r.rhp_pole_count);
   if (!std::isfinite(r.wgc_rad_s) || !std::isfinite(r.pm_deg)) {
     v += 1.0;
@@ -62,8 +65,16 @@ double AvrProblem::violation(const design::EvalReport& r) const {
 
 double AvrProblem::evaluate(std::span<const double> x, std::span<double> f) const {
   try {
-    const auto r = report(x);
-    const double v = violation(r);
+    design::EvalReport r;
+    double noise_gain = 0.0;
+    if (discrete_) {
+      auto ev = realize::evaluate_discrete(gains(x), plant_, options_, *discrete_);
+      r = std::move(ev.report);
+      noise_gain = ev.noise_gain.max_gain;
+    } else {
+      r = report(x);
+    }
+    const double v = violation(r, noise_gain);
     // Objectives must be finite for sorting and crowding even when infeasible (then only v counts).
     f[0] = std::isfinite(r.wgc_rad_s) ? -r.wgc_rad_s : 0.0;
     f[1] = std::isfinite(r.pm_deg) ? -r.pm_deg : 0.0;

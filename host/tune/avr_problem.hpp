@@ -11,6 +11,7 @@
 //     + max(0, gm_floor_db - gm_db) / 20      gm_floor_db = max(0, --min-gm-db)   GM > 0 (or floor)
 //     + max(0, ms - max_ms) / max_ms                                       optional --max-ms
 //     + max(0, wgc - max_wgc) / max_wgc                                    optional --max-wgc
+//     + max(0, log10(noise_gain / max_noise_gain))                optional --max-noise-gain (discrete)
 // Each term is 0 when its constraint holds, so v = 0 exactly on the feasible set, and v grows with
 // the distance from it, which gives the sort a gradient through infeasible regions.
 // An evaluation that throws (it should not inside the box) counts as v = 1e6.
@@ -36,6 +37,8 @@ struct PracticalConstraints {
   std::optional<double> max_ms;
   std::optional<double> min_gm_db;
   std::optional<double> max_wgc_rad_s;
+  // --approx discrete only: measurement-noise gain of the realised controller (realize::NoiseGain).
+  std::optional<double> max_noise_gain;
 };
 
 class AvrProblem final : public optim::Problem {
@@ -53,7 +56,7 @@ class AvrProblem final : public optim::Problem {
 
   design::FopidGains gains(std::span<const double> x) const;
   design::EvalReport report(std::span<const double> x) const;
-  double violation(const design::EvalReport& r) const;
+  double violation(const design::EvalReport& r, double noise_gain = 0.0) const;
   design::ControllerKind kind() const { return kind_; }
 
  private:

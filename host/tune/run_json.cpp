@@ -41,6 +41,7 @@ nlohmann::json run_json(const TuneConfig& c, const TuneResult& r) {
       {"max_ms", optional_number(c.constraints.max_ms)},
       {"min_gm_db", optional_number(c.constraints.min_gm_db)},
       {"max_wgc_rad_s", optional_number(c.constraints.max_wgc_rad_s)},
+      {"max_noise_gain", optional_number(c.constraints.max_noise_gain)},
   };
   if (c.discrete) {
     const auto& d = *c.discrete;

@@ -108,6 +108,10 @@ std::string finalise_config(TuneConfig& c) {
   if (k.max_wgc_rad_s && !(std::isfinite(*k.max_wgc_rad_s) && *k.max_wgc_rad_s > 0.0)) {
     return "--max-wgc must be finite and > 0";
   }
+  if (k.max_noise_gain) {
+    if (!c.discrete) return "--max-noise-gain needs --approx discrete (it is a property of the realised controller)";
+    if (!(std::isfinite(*k.max_noise_gain) && *k.max_noise_gain > 0.0)) return "--max-noise-gain must be finite and > 0";
+  }
   try {
     design::validate(c.eval.approx);
     design::validate(c.plant);

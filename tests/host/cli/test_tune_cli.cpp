@@ -127,6 +127,8 @@ TEST(CliTune, BadInputExitsTwoAndLeavesDirUntouched) {
       {"tune --approx discrete --bounds 0,10,0,10,0,10,0,1,0,2 --out " + d.string(), "mu in [0, 2)"},
       {"tune --approx discrete --ts 0.01 --band 0.01,1000 --out " + d.string(), "Nyquist"},
       {"tune --approx discrete --ts 0 --out " + d.string(), "--ts"},
+      {"tune --max-noise-gain 1000 --out " + d.string(), "--max-noise-gain needs --approx discrete"},
+      {"tune --approx discrete --max-noise-gain -1 --out " + d.string(), "--max-noise-gain"},
       {"tune --approx discrete --realization q15 --out " + d.string(), "--realization"},
   };
   for (const auto& c : cases) {

@@ -4,3 +4,4 @@ fopid_add_gtest(test_runtime_sinusoid unit test_runtime_sinusoid.cpp LIBS fopid_
 fopid_add_gtest(test_time_domain unit test_time_domain.cpp LIBS fopid_realize)
 fopid_add_gtest(test_emit unit test_emit.cpp LIBS fopid_realize)
 target_compile_definitions(test_emit PRIVATE FOPID_CXX="${CMAKE_CXX_COMPILER}")
+fopid_add_gtest(test_evaluate_discrete unit test_evaluate_discrete.cpp LIBS fopid_realize)

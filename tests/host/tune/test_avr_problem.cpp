@@ -153,3 +153,24 @@ TEST(AvrProblemDiscrete, MarginsAreTheSampledLoopsHoldAndDelayIncluded) {
         << c.id << " Ts " << c.ts_s;
   }
 }
+
+// --max-noise-gain: B1's realised controller turns a measurement step of 1 pu into 8.75e4 pu of
+// command at Nyquist (Kp + Kd wr wh^(mu-1), see tests/host/realize/test_evaluate_discrete.cpp);
+// B2's PID into 406. A cap of 1000 makes B1 infeasible by log10(87.5) and leaves B2 feasible.
+TEST(AvrProblemDiscrete, NoiseGainCapSeparatesB1FromB2) {
+  design::EvalOptions o;
+  o.approx.method = design::Approx::oustaloup;
+  o.approx.wb_rad_s = 1e-2;
+  o.approx.wh_rad_s = 1e3;
+  realize::DiscreteOptions d;
+  tune::PracticalConstraints cap;
+  cap.max_noise_gain = 1000.0;
+  const tune::AvrProblem fo(design::ControllerKind::fopid, {0, 0, 0, 0, 0}, {10, 10, 10, 1, 1.999}, {}, o,
+                            cap, d);
+  const tune::AvrProblem pid(design::ControllerKind::pid, {0, 0, 0}, {10, 10, 10}, {}, o, cap, d);
+  std::vector<double> f(2);
+  const double v_b1 = fo.evaluate(std::vector<double>{0.963224, 0.359946, 0.281638, 0.549116, 1.830795}, f);
+  const double b1_gain = 0.963224 + 0.281638 * 1e3 * std::pow(1e3, 0.830795);
+  EXPECT_NEAR(v_b1, std::log10(b1_gain / 1000.0), 1e-6);
+  EXPECT_EQ(pid.evaluate(std::vector<double>{0.077937, 0.026848, 0.40557}, f), 0.0);
+}
