@@ -1,4 +1,7 @@
 add_executable(bench_evaluate bench_evaluate.cpp)
 fopid_warnings(bench_evaluate)
 target_link_libraries(bench_evaluate PRIVATE fopid_design benchmark::benchmark)
+add_executable(bench_evaluate_discrete bench_evaluate_discrete.cpp)
+fopid_warnings(bench_evaluate_discrete)
+target_link_libraries(bench_evaluate_discrete PRIVATE fopid_realize benchmark::benchmark)
 add_subdirectory(optim)
