@@ -14,6 +14,7 @@
 #include "host/cli/atomic_file.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/discrete_options.hpp"
+#include "host/cli/gains_arg.hpp"
 #include "host/cli/output_format.hpp"
 #include "host/cli/usage_error.hpp"
 #include "host/design/evaluate.hpp"
@@ -47,24 +48,6 @@ struct Candidate {
   std::string label;
   design::FopidGains gains;
 };
-
-design::FopidGains gains_of(const std::vector<double>& v, bool pid, const std::string& what) {
-  const std::size_t want = pid ? 3 : 5;
-  if (v.size() != want) {
-    throw UsageError(fmt::format("{}: {} needs {} values, got {}", what, pid ? "pid" : "fopid", want, v.size()));
-  }
-  design::FopidGains g{v[0], v[1], v[2], 1.0, 1.0};
-  if (!pid) {
-    g.lambda = v[3];
-    g.mu = v[4];
-  }
-  try {
-    design::validate(g);
-  } catch (const design::InputError& e) {
-    throw UsageError(fmt::format("{}: {}", what, e.what()));
-  }
-  return g;
-}
 
 // The front file: CSV with a header naming at least kp,ki,kd (and lambda,mu for FOPID) and, for
 // knee/pm=/wgc= picks, wgc_rad_s and pm_deg.
@@ -174,7 +157,7 @@ std::vector<Candidate> candidates(const EmitArgs& a) {
   if (!a.gains.empty()) {
     if (!a.picks.empty()) throw UsageError("--pick needs --from");
     for (std::size_t i = 0; i < a.gains.size(); ++i) {
-      out.push_back({fmt::format("gains {}", i), gains_of(parse_number_list(a.gains[i], "--gains"), pid, "--gains")});
+      out.push_back({fmt::format("gains {}", i), gains_from(parse_number_list(a.gains[i], "--gains"), pid ? design::ControllerKind::pid : design::ControllerKind::fopid, "--gains")});
     }
     return out;
   }
@@ -191,7 +174,7 @@ std::vector<Candidate> candidates(const EmitArgs& a) {
       if (c < 0) throw UsageError(fmt::format("--from: column '{}' missing", n));
       v.push_back(f.rows[row].values[static_cast<std::size_t>(c)]);
     }
-    out.push_back({fmt::format("{} (row {})", pick, row + 1), gains_of(v, pid, fmt::format("--from row {}", row + 1))});
+    out.push_back({fmt::format("{} (row {})", pick, row + 1), gains_from(v, pid ? design::ControllerKind::pid : design::ControllerKind::fopid, fmt::format("--from row {}", row + 1))});
   }
   return out;
 }

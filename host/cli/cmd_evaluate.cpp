@@ -13,6 +13,7 @@
 #include "host/cli/atomic_file.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/discrete_options.hpp"
+#include "host/cli/gains_arg.hpp"
 #include "host/cli/output_format.hpp"
 #include "host/cli/usage_error.hpp"
 #include "host/design/evaluate.hpp"
@@ -49,27 +50,6 @@ constexpr const char* kApproxHelp =
     "approximated: s^-lambda = s^-n s^f, s^mu = s^n s^f with 0 <= f < 1; discrete = the loop as "
     "deployed: oustaloup, derivative roll-off, discretised at --ts, quantised to --realization, ZOH "
     "plant and --delay samples of computation delay";
-
-FopidGains gains_from(const std::vector<double>& v, ControllerKind kind, std::string_view what) {
-  const std::size_t want = kind == ControllerKind::pid ? 3 : 5;
-  if (v.size() != want) {
-    throw UsageError(fmt::format("{}: {} needs {} values ({}), got {}", what,
-                                 kind == ControllerKind::pid ? "pid" : "fopid", want,
-                                 kind == ControllerKind::pid ? "KP,KI,KD" : "KP,KI,KD,LAMBDA,MU",
-                                 v.size()));
-  }
-  FopidGains g{v[0], v[1], v[2], 1.0, 1.0};
-  if (kind == ControllerKind::fopid) {
-    g.lambda = v[3];
-    g.mu = v[4];
-  }
-  try {
-    validate(g);
-  } catch (const InputError& e) {
-    throw UsageError(fmt::format("{}: {}", what, e.what()));
-  }
-  return g;
-}
 
 std::string text_report(const FopidGains& g, ControllerKind kind, const EvalOptions& o,
                         const EvalReport& r) {

@@ -9,5 +9,6 @@ void register_evaluate(CLI::App& app);
 void register_tune(CLI::App& app);
 void register_study(CLI::App& app);
 void register_emit(CLI::App& app);
+void register_simulate(CLI::App& app);
 
 }  // namespace fopid::cli

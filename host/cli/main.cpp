@@ -11,5 +11,6 @@ int main(int argc, char** argv) {
   fopid::cli::register_tune(app);
   fopid::cli::register_study(app);
   fopid::cli::register_emit(app);
+  fopid::cli::register_simulate(app);
   return fopid::cli::run_app(app, argc, argv);
 }

@@ -30,3 +30,13 @@ target_compile_definitions(test_sil_results PRIVATE FOPID_SOURCE_DIR="${FOPID_SO
   FOPID_BINARY_DIR="${CMAKE_BINARY_DIR}" FOPID_SIL_DIR="${_sil}")
 gtest_discover_tests(test_sil_results PROPERTIES LABELS sil FIXTURES_REQUIRED "sil_results;sil_coeffs"
   DISCOVERY_TIMEOUT 60)
+
+# The same runs against the design core's in-process simulation (fopid-tune simulate).
+add_executable(test_sil_vs_design_core test_sil_vs_design_core.cpp)
+fopid_warnings(test_sil_vs_design_core)
+target_link_libraries(test_sil_vs_design_core PRIVATE GTest::gtest_main fopid_hil_test_support nlohmann_json::nlohmann_json)
+target_compile_definitions(test_sil_vs_design_core PRIVATE FOPID_SOURCE_DIR="${FOPID_SOURCE_ROOT}"
+  FOPID_BINARY_DIR="${CMAKE_BINARY_DIR}" FOPID_SIL_DIR="${_sil}")
+add_dependencies(test_sil_vs_design_core fopid-tune)
+gtest_discover_tests(test_sil_vs_design_core PROPERTIES LABELS sil FIXTURES_REQUIRED "sil_results;sil_coeffs"
+  DISCOVERY_TIMEOUT 60)

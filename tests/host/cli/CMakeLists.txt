@@ -5,3 +5,5 @@ fopid_add_gtest(test_cli_tune cli test_tune_cli.cpp LIBS nlohmann_json::nlohmann
 add_dependencies(test_cli_tune fopid-tune)
 fopid_add_gtest(test_cli_emit cli test_emit_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_emit fopid-tune)
+fopid_add_gtest(test_cli_simulate cli test_simulate_cli.cpp)
+add_dependencies(test_cli_simulate fopid-tune)

@@ -1,0 +1,115 @@
+#include "host/realize/deployed_sim.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "common/can/avr_codec.hpp"
+#include "common/runtime/controller.hpp"
+#include "host/design/input_error.hpp"
+
+namespace fopid::realize {
+namespace {
+
+namespace avr = can::avr;
+
+// Round trip through the DBC signal: scaling, rounding and range saturation of the real frame.
+float wire_voltage(double v_pu) {
+  avr::Measurement m{};
+  avr::decode(avr::encode(avr::Measurement{static_cast<float>(v_pu)}, 0), m);
+  return m.terminal_voltage_pu;
+}
+
+float wire_field(float u_pu) {
+  avr::FieldCommand c{};
+  avr::decode(avr::encode(avr::FieldCommand{u_pu, 2}, 0), c);
+  return c.field_voltage_pu;
+}
+
+// x[k+1] = ad x[k] + bd u[k] for u held over one period: exp([[A, B], [0, 0]] Ts).
+struct ZohPlant {
+  Eigen::Matrix4d ad;
+  Eigen::Vector4d bd;
+};
+
+ZohPlant zoh(const design::PlantStateSpace& ss, double ts_s) {
+  Eigen::Matrix<double, 5, 5> m = Eigen::Matrix<double, 5, 5>::Zero();
+  m.topLeftCorner<4, 4>() = ss.a * ts_s;
+  m.topRightCorner<4, 1>() = ss.b * ts_s;
+  const Eigen::Matrix<double, 5, 5> e = m.exp();
+  return {e.topLeftCorner<4, 4>(), e.topRightCorner<4, 1>()};
+}
+
+template <class R, class Law>
+std::vector<DeployedSample> run(Law& law, double ts_s, const design::AvrPlantParams& plant,
+                                const DeployedSimOptions& o) {
+  using T = typename R::signal_type;
+  const design::PlantStateSpace ss = design::plant_state_space(plant);
+  const ZohPlant p = zoh(ss, ts_s);
+  Eigen::Vector4d x = Eigen::Vector4d::Zero();
+  law.start(T{0}, T{0});
+  const auto n = static_cast<std::int64_t>(std::llround(o.duration_s / ts_s));
+  std::vector<T> pending(static_cast<std::size_t>(o.delay_samples) + 1, T{0});
+  T sp = static_cast<T>(o.initial_setpoint_pu);
+  std::vector<DeployedSample> out;
+  out.reserve(static_cast<std::size_t>(n));
+  for (std::int64_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * ts_s;
+    double target = o.initial_setpoint_pu;
+    for (const auto& s : o.steps) {
+      if (t >= s.at_s) target = s.to_pu;
+    }
+    const double measured = ss.c_sensor * x;
+    const T meas = o.dbc_quantisation ? static_cast<T>(wire_voltage(measured)) : static_cast<T>(measured);
+    const T tgt = o.dbc_quantisation ? static_cast<T>(wire_voltage(target)) : static_cast<T>(target);
+    if (o.setpoint_rate_pu_s > 0.0) {
+      const T max_step = static_cast<T>(o.setpoint_rate_pu_s) * static_cast<T>(ts_s);
+      sp += std::clamp(static_cast<T>(tgt - sp), static_cast<T>(-max_step), max_step);
+    } else {
+      sp = tgt;
+    }
+    T u = law.step(static_cast<T>(sp - meas));
+    if (o.dbc_quantisation) u = static_cast<T>(wire_field(static_cast<float>(u)));
+    // pending[0] is applied now; the newest command enters at the back.
+    pending.back() = u;
+    const double applied = std::clamp(static_cast<double>(pending.front()), o.field_min_pu, o.field_max_pu);
+    out.push_back({t, target, ss.c_terminal * x, measured, static_cast<double>(u), applied});
+    x = p.ad * x + p.bd * applied;
+    std::rotate(pending.begin(), pending.begin() + 1, pending.end());
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<DeployedSample> simulate_deployed(const QuantizedDesign& q, const design::AvrPlantParams& plant,
+                                              const DeployedSimOptions& o) {
+  design::validate(plant);
+  if (!std::isfinite(o.duration_s) || !(o.duration_s > 0.0)) {
+    throw design::InputError(fmt::format("--duration must be > 0 s, got {}", o.duration_s));
+  }
+  if (o.delay_samples < 0 || o.delay_samples > 100) throw design::InputError("--delay must be in [0, 100] samples");
+  if (!(o.field_min_pu < o.field_max_pu)) throw design::InputError("field limits need min < max");
+  if (!(q.ts_s > 0.0)) throw design::InputError("the design has no sample time");
+  if (o.duration_s / q.ts_s > 1e8) throw design::InputError("--duration is more than 1e8 periods");
+  switch (q.realization) {
+    case Realization::float32: {
+      const runtime::Design<runtime::Float32> d = to_runtime_f32(q);
+      runtime::Controller<runtime::Float32> law(d);
+      return run<runtime::Float32>(law, q.ts_s, plant, o);
+    }
+    case Realization::float64: {
+      const runtime::Design<runtime::Float64> d = to_runtime_f64(q);
+      runtime::Controller<runtime::Float64> law(d);
+      return run<runtime::Float64>(law, q.ts_s, plant, o);
+    }
+    case Realization::q31: break;
+  }
+  throw design::InputError(
+      "simulate runs the float32 and float64 realisations; Q31 is checked bit-exactly against the target in PIL");
+}
+
+}  // namespace fopid::realize

@@ -1,0 +1,111 @@
+// The deployed-loop simulation (runtime on stored coefficients + exact-ZOH plant + delay) against
+// an independent computation: the closed-loop state-space model of the same discrete transfer
+// function (host/realize/sampled_loop, built from the effective num/den, not from the runtime's
+// arithmetic). Small steps keep the command inside its limits, where the loop is linear.
+#include "host/realize/deployed_sim.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "host/design/input_error.hpp"
+#include "host/realize/evaluate_discrete.hpp"
+#include "host/realize/sampled_loop.hpp"
+#include "paper_designs.hpp"
+
+using namespace fopid;
+
+namespace {
+
+realize::DiscreteEvaluation realise(const design::FopidGains& g, realize::Realization r, double ts_s) {
+  design::EvalOptions o;
+  o.approx = realize::test::acceptance_approx();
+  o.stability = false;
+  realize::DiscreteOptions d;
+  d.ts_s = ts_s;
+  d.realization = r;
+  d.accuracy = false;
+  d.limits = {-10.0, 10.0};
+  d.scaling = {1.0, 10.0};  // used by Q31 only
+  return realize::evaluate_discrete(g, {}, o, d);
+}
+
+double worst_vs_state_space(const design::FopidGains& g, realize::Realization r, double ts_s, int delay,
+                            double step_pu, double* peak_cmd) {
+  const auto ev = realise(g, r, ts_s);
+  realize::DeployedSimOptions so;
+  so.duration_s = 2.0;
+  so.steps = {{0.0, step_pu}};
+  so.delay_samples = delay;
+  so.dbc_quantisation = false;
+  so.field_min_pu = -10.0;
+  so.field_max_pu = 10.0;
+  const auto trace = realize::simulate_deployed(ev.quantized, {}, so);
+  realize::SampledLoopOptions lo;
+  lo.delay_samples = delay;
+  const auto y = realize::step_response(realize::closed_loop(ev.realised, lo), trace.size());
+  double worst = 0.0;
+  *peak_cmd = 0.0;
+  for (std::size_t k = 0; k < trace.size(); ++k) {
+    worst = std::max(worst, std::abs(trace[k].terminal_voltage_pu - step_pu * y[k]));
+    *peak_cmd = std::max(*peak_cmd, std::abs(trace[k].field_cmd_pu));
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST(DeployedSim, Float64EqualsTheClosedLoopStateSpaceModel) {
+  const design::FopidGains b2{0.077937, 0.026848, 0.40557, 1.0, 1.0};
+  for (int delay : {0, 1, 2}) {
+    double peak = 0.0;
+    const double w = worst_vs_state_space(b2, realize::Realization::float64, 1e-3, delay, 0.01, &peak);
+    EXPECT_LT(peak, 10.0) << "must stay linear";
+    EXPECT_LT(w, 1e-12) << "B2, delay " << delay;
+  }
+  double peak = 0.0;
+  // B1's derivative kick is 8.75e4 x the error step: 1e-5 pu keeps it below the limits.
+  const double w = worst_vs_state_space(realize::test::b1().gains, realize::Realization::float64, 1e-3, 1, 1e-5, &peak);
+  EXPECT_LT(peak, 10.0);
+  EXPECT_LT(w, 1e-12 + 1e-9 * 1e-5);
+}
+
+TEST(DeployedSim, Float32StaysWithinItsRoundingOfTheModel) {
+  const design::FopidGains b2{0.077937, 0.026848, 0.40557, 1.0, 1.0};
+  double peak = 0.0;
+  // float32 signals: about 1e-7 relative per operation, accumulated through the loop.
+  EXPECT_LT(worst_vs_state_space(b2, realize::Realization::float32, 1e-3, 1, 0.01, &peak), 1e-6);
+}
+
+TEST(DeployedSim, CommandLimitsAndDbcQuantisationApply) {
+  const auto ev = realise(realize::test::b1().gains, realize::Realization::float32, 1e-3);
+  realize::DeployedSimOptions so;  // unit step at 0.1 s through the DBC, field limits +-5
+  so.duration_s = 0.5;  // design limits +-10 pu, exciter +-5 pu
+  const auto trace = realize::simulate_deployed(ev.quantized, {}, so);
+  ASSERT_EQ(trace.size(), 500u);
+  bool hit_limit = false;
+  for (const auto& r : trace) {
+    EXPECT_GE(r.applied_field_pu, -5.0);
+    EXPECT_LE(r.applied_field_pu, 5.0);
+    hit_limit = hit_limit || std::abs(r.field_cmd_pu) == 10.0;  // the design's limits
+    // The DBC's field signal has a 0.001 pu LSB: every command is a multiple of it.
+    EXPECT_NEAR(r.field_cmd_pu * 1000.0, std::round(r.field_cmd_pu * 1000.0), 1e-3) << r.t_s;
+  }
+  EXPECT_TRUE(hit_limit) << "B1's derivative kick saturates a unit step";
+  EXPECT_EQ(trace[99].setpoint_pu, 0.0);
+  EXPECT_EQ(trace[100].setpoint_pu, 1.0);
+}
+
+TEST(DeployedSim, BadOptionsThrow) {
+  const auto ev = realise(realize::test::b1().gains, realize::Realization::float32, 1e-3);
+  realize::DeployedSimOptions so;
+  so.duration_s = 0.0;
+  EXPECT_THROW(realize::simulate_deployed(ev.quantized, {}, so), design::InputError);
+  so.duration_s = 1.0;
+  so.delay_samples = -1;
+  EXPECT_THROW(realize::simulate_deployed(ev.quantized, {}, so), design::InputError);
+  so.delay_samples = 1;
+  const auto q = realise(realize::test::b1().gains, realize::Realization::q31, 1e-3);
+  EXPECT_THROW(realize::simulate_deployed(q.quantized, {}, so), design::InputError);
+}
