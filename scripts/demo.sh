@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole pipeline on the paper's AVR, with no flags to learn:
-#   tune (NSGA-II, FOPID and PID fronts) -> pick a design -> emit its coefficient header
+#   tune (NSGA-II: ideal FOPID and PID fronts, then the FOPID front as deployed) -> pick a design
+#   -> emit its coefficient header
 #   -> build the flash images with it -> run the Linux controller against the plant over vcan
 #   -> summary and plots in out/demo/.
 set -euo pipefail
@@ -26,13 +27,43 @@ rm -rf "$out/tune"
 "$bin/fopid-tune" tune --controller pid --cr 0.2 --quiet --out "$out/tune"
 echo "fronts: $out/tune/pareto_fopid.csv, $out/tune/pareto_pid.csv; plot: $out/tune/pareto.png"
 
-step "pick the FOPID design with the highest crossover at >= 75 deg phase margin; emit it (float32, Ts = 1 ms)"
+step "tune the deployed loop: Ts = 1 ms, float32 coefficients, ZOH, one sample of delay"
+# Sensor noise of 1e-4 pu (std) should move the field command by at most 0.1 pu: cap the
+# controller's gain above crossover (command pu per measurement pu) at 1000. Kp, Ki >= 0.1: the
+# objectives alone reward near-pure fractional differentiators, which leave a steady-state error;
+# Ki >= 0.1 integrates a voltage error away within seconds (loop DC gain 10).
+rm -rf "$out/tune-deployed"
+"$bin/fopid-tune" tune --controller fopid --cr 0.2 --quiet --approx discrete --ts 0.001 \
+  --realization float32 --band 0.01,1000 --max-noise-gain 1000 \
+  --bounds 0.1,10,0.1,10,0,10,0,1,0,1.999 --out "$out/tune-deployed"
+echo "front: $out/tune-deployed/pareto.csv"
+cat > "$out/fronts.gp" <<'GP'
+set terminal pngcairo size 900,600
+set output 'fronts.png'
+set datafile separator ','
+set key top right
+set grid
+set xlabel 'gain crossover frequency J1 (rad/s)'
+set ylabel 'phase margin J2 (deg)'
+set logscale x
+set title 'AVR Pareto fronts: ideal FOPID and PID, and the FOPID as deployed (1 ms, noise gain <= 1000)'
+plot 'tune/pareto_fopid.csv' every ::1 using 1:2 with points pt 7 ps 0.6 title 'FOPID, ideal (exact operators)', \
+     'tune/pareto_pid.csv' every ::1 using 1:2 with points pt 5 ps 0.6 title 'PID, ideal', \
+     'tune-deployed/pareto.csv' every ::1 using 1:2 with points pt 9 ps 0.9 title 'FOPID as deployed'
+GP
+(cd "$out" && gnuplot fronts.gp)
+
+step "pick the deployed design with the highest crossover at >= 65 deg phase margin; emit it"
 rm -rf "$out/ctrl"
-"$bin/fopid-tune" emit --controller fopid --from "$out/tune/pareto_fopid.csv" --pick pm=75 \
-  --ts 0.001 --realization float32 --order 5 --band 0.01,1000 --limits=-5,5 --name avr_design --out "$out/ctrl"
-"$bin/fopid-tune" emit --controller fopid --from "$out/tune/pareto_fopid.csv" --pick pm=75 \
-  --ts 0.001 --realization q31 --order 5 --band 0.01,1000 --limits=-5,5 --name avr_design_q31 --out "$out/ctrl"
-echo "header: $out/ctrl/avr_design.h   (and avr_design.json, avr_design_q31.h)"
+emit() {  # FRONT PICK NAME REALIZATION
+  "$bin/fopid-tune" emit --controller fopid --from "$1" --pick "$2" --ts 0.001 --realization "$4" \
+    --order 5 --band 0.01,1000 --limits=-5,5 --name "$3" --out "$out/ctrl"
+}
+emit "$out/tune-deployed/pareto.csv" pm=65 avr_design float32
+emit "$out/tune-deployed/pareto.csv" pm=65 avr_design_q31 q31
+# For contrast: the ideal front's pick at 75 deg, deployed the same way.
+emit "$out/tune/pareto_fopid.csv" pm=75 avr_ideal float32
+echo "header: $out/ctrl/avr_design.h   (and avr_design.json, avr_design_q31.h, avr_ideal.h)"
 
 step "build the controller: STM32F407 (float32) and STM32F103 (Q31) images with this design"
 for pair in "stm32f407:avr_design" "stm32f103:avr_design_q31"; do
@@ -43,34 +74,58 @@ for pair in "stm32f407:avr_design" "stm32f103:avr_design_q31"; do
   find "build/demo-$board" -name "*.elf" -newer "$out/ctrl/$name.h" -print | sed 's/^/image: /'
 done
 
-step "run the Linux controller (fopid-ctrl, lockstep) against the plant over vcan"
+step "run the Linux controller (fopid-ctrl, lockstep) against the plant over vcan: set-point ramp 0 -> 1 pu at 5 pu/s, sensor noise 1e-4 pu"
 scen="$out/scenario"
 rm -rf "$scen" "$out/sil"
 mkdir -p "$scen"
 cp hil/scenarios/plant_paper.json "$scen/"
-sed -e 's/"b1_step"/"demo_step"/' -e 's/"b1.json"/"avr_design.json"/' \
-    -e 's/B1 FOPID/the picked FOPID/' hil/scenarios/b1_step.json > "$scen/demo_step.json"
-"$bin/fopid-hil-run" --out "$out/sil" --coeffs-dir "$out/ctrl" "$scen/demo_step.json" >>"$log" 2>&1 \
-  || { tail -40 "$log"; exit 1; }
+python3 - hil/scenarios/b1_step.json "$scen" <<'PY'
+import json, sys, pathlib
+base = json.loads(pathlib.Path(sys.argv[1]).read_text())
+for name, coeffs, what in (("demo_step", "avr_design.json", "the deployed-front pick"),
+                           ("ideal_step", "avr_ideal.json", "the ideal-front pick")):
+    s = dict(base)
+    s["name"] = name
+    s["description"] = f"{what} (float32, Ts = 1 ms): set-point ramp 0 -> 1 pu at 5 pu/s, sensor noise 1e-4 pu std"
+    # A set-point ramp of 5 pu/s (1 pu in 0.2 s), as an operator's raise command reaches the AVR:
+    # for 1 < mu < 2 the derivative of a hard step has a long negative tail (t^-mu / Gamma(1 - mu)
+    # < 0) that drives the field into its lower limit; the derivative of a ramp is positive.
+    args = list(base["controller"]["args"])
+    args[args.index("--setpoint-rate") + 1] = "5"
+    s["controller"] = dict(base["controller"], coeffs=coeffs, args=args)
+    s["noise"] = {"std_pu": 1e-4, "seed": 1}
+    (pathlib.Path(sys.argv[2]) / f"{name}.json").write_text(json.dumps(s, indent=2) + "\n")
+PY
+"$bin/fopid-hil-run" --out "$out/sil" --coeffs-dir "$out/ctrl" "$scen/demo_step.json" "$scen/ideal_step.json" \
+  >>"$log" 2>&1 || { tail -40 "$log"; exit 1; }
 
 step "summary"
-python3 - "$out" <<'PY'
-import json, sys, pathlib
-out = pathlib.Path(sys.argv[1])
-d = json.loads((out / "ctrl" / "avr_design.json").read_text())["designs"][0]
-g = d["design"]["gains"]
-print("picked FOPID: " + "  ".join(f"{k}={g[k]:.6g}" for k in ("kp", "ki", "kd", "lambda", "mu") if k in g))
-for k, v in d.get("margins", {}).items():
-    if isinstance(v, dict):
-        print(f"  margins {k:10s} " + "  ".join(f"{m}={v[m]:.4g}" for m in ("wgc_rad_s", "pm_deg", "gm_db") if isinstance(v.get(m), (int, float))))
-m = json.loads((out / "sil" / "demo_step" / "metrics.json").read_text())
-st = m["step"]
-print("SIL over vcan (fopid-ctrl lockstep, plant process, 1 ms):")
-print("  " + "  ".join(f"{k}={st[k]:.4g}" for k in ("overshoot_pct", "rise_time_s", "settling_time_s", "iae", "ss_error_pu") if isinstance(st.get(k), (int, float))))
-print(f"  field command range [{m['field_cmd_pu']['min']:.3f}, {m['field_cmd_pu']['max']:.3f}] pu, frames lost {m['frames']['lost_total']}, passed {m['passed']}")
-for a in m["assertions"]:
-    print(f"  {'ok ' if a['passed'] else 'FAIL'} {a['name']} {a['detail']}")
+python3 - "$out" "$bin" <<'PY'
+import json, subprocess, sys, pathlib
+out, bin_dir = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
+for name, scen, label in (("avr_design", "demo_step", "deployed-front pick"), ("avr_ideal", "ideal_step", "ideal-front pick")):
+    d = json.loads((out / "ctrl" / f"{name}.json").read_text())["designs"][0]
+    g = dict(d["design"]["gains"], **d["design"].get("orders", {}))
+    print(f"{label} ({name}.h): " + "  ".join(f"{k}={g[k]:.6g}" for k in ("kp", "ki", "kd", "lambda", "mu") if k in g))
+    for k, v in d.get("margins", {}).items():
+        if isinstance(v, dict):
+            print(f"  margins {k:10s} " + "  ".join(f"{m}={v[m]:.4g}" for m in ("wgc_rad_s", "pm_deg", "gm_db") if isinstance(v.get(m), (int, float))))
+    ev = subprocess.run([str(bin_dir / "fopid-tune"), "evaluate", "--controller", "fopid", "--gains",
+                         ",".join(str(g[k]) for k in ("kp", "ki", "kd", "lambda", "mu")), "--approx", "discrete",
+                         "--band", "0.01,1000", "--realization", "float32", "--limits=-5,5", "--step", "--format", "json"],
+                        capture_output=True, text=True, check=True)
+    j = json.loads(ev.stdout)
+    ng = j.get("discrete", j).get("noise_gain", {}).get("max_gain")
+    if isinstance(ng, (int, float)):
+        print(f"  measurement-noise gain {ng:.4g} pu/pu: 1e-4 pu of sensor noise -> {1e-4 * ng:.3g} pu of field command")
+    m = json.loads((out / "sil" / scen / "metrics.json").read_text())
+    st = m["step"]
+    print("  SIL over vcan (fopid-ctrl lockstep, plant process, 1 ms, sensor noise 1e-4 pu):")
+    print("    " + "  ".join(f"{k}={st[k]:.4g}" for k in ("overshoot_pct", "rise_time_s", "settling_time_s", "iae", "ss_error_pu") if isinstance(st.get(k), (int, float))))
+    print(f"    field command range [{m['field_cmd_pu']['min']:.3f}, {m['field_cmd_pu']['max']:.3f}] pu, frames lost {m['frames']['lost_total']}, passed {m['passed']}")
+    for a in m["assertions"]:
+        print(f"    {'ok ' if a['passed'] else 'FAIL'} {a['name']} {a['detail']}")
 PY
 echo
-echo "plots: $out/tune/pareto.png  $out/sil/demo_step/step.png"
+echo "plots: $out/fronts.png  $out/sil/demo_step/step.png  $out/sil/ideal_step/step.png"
 echo "logs:  $out/sil/demo_step/trace.csv  $out/sil/demo_step/bus.log (candump -L)"
