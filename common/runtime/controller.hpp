@@ -25,9 +25,9 @@
 //   * Float realisations accumulate each state with a compensated (Kahan) sum, so increments
 //     dp * (x - v) of 1e-6 relative size are not lost against a state of order 1; this needs
 //     IEEE arithmetic without reassociation, hence the -ffast-math guard below.
-//   * Q31: states are Q62 in int64, every product exact in 64 bits, every rounding is
-//     q31::shr_round (nearest, ties up) except one documented floor (section_out), every
-//     narrowing to int32 saturates: bit-exact on all platforms. Branch outputs are summed in
+//   * Q31: states are Q62 and signals between sections Q47, both in int64; every product exact
+//     in 64 bits, every rounding is q31::shr_round (nearest, ties up) except the documented
+//     floors of the split products (section), every narrowing clamps: bit-exact on all platforms. Branch outputs are summed in
 //     int64 unsaturated; only the command is limited. Checked against an independent Python
 //     integer model (tests/common/runtime/golden).
 #include <cstddef>
@@ -203,6 +203,19 @@ class Controller<FloatRealization<T, Id>> {
 };
 
 // ---- Q31 ----------------------------------------------------------------------------------------
+// Signals between the sections of a branch are Q47 in int64 (16 guard bits below the Q31 LSB,
+// clamped to the Q31 range [-1, 1 - 2^-31] of full scale, as a saturating Q31 signal would be):
+// rounding every section output to Q31 instead costs 0.5 LSB per section, which the derivative
+// branch's gain (Kd wh^mu Efs / Ufs, about 7e4 for C1 at 0.1 ms) turns into 1.3e-4 of the command
+// full scale over 12 sections. States are Q62 in int64. Per section, input x (Q47), state v (Q62):
+//   acc  = c_q vh + floor(c_q vl / 2^31),  vh = floor(v / 2^31), vl = v - vh 2^31 in [0, 2^31)
+//          (c v in units of 2^(c_exp - 62) of full scale, truncated once below 2^(c_exp - 62))
+//   y    = clampQ47(x + shr_round(acc, 15 - c_exp))                      requires c_exp <= 15
+//   d    = shr_round(x 2^14 - floor(v / 2), 30)      x - v rounded once to Q31 (|d| <= 2^32)
+//   v   += shr_round(d dp_q, dp_sh)
+// Branch input x = e 2^16. Branch output (P, D): shr_round(g_q xh + floor(g_q xl / 2^16), 31 - g_exp)
+// with xh = floor(x / 2^16), xl = x - xh 2^16, in Q31 of the command, int64, unsaturated. The
+// integral branch's output is rounded to Q31, xi = shr_round(x, 16), and feeds the integrator.
 template <>
 class Controller<Q31> {
  public:
@@ -230,14 +243,16 @@ class Controller<Q31> {
     bool has_integ = false;
     for (std::size_t b = 0; b < d_->n_branches; ++b) {
       const Branch<Q31>& br = d_->branches[b];
-      std::int32_t x = error0;
+      std::int64_t x = static_cast<std::int64_t>(error0) * kGuardOne;
       for (std::size_t s = 0; s < br.n_sections; ++s) {
-        v_[b][s] = static_cast<std::int64_t>(x) * q31::kOne;
-        x = section_out(br.sections[s], x, v_[b][s]);
+        // Steady state for a constant input: v = x (Q62), so d = 0.
+        v_[b][s] = x * (q31::kOne / kGuardOne);
+        x = section(br.sections[s], x, v_[b][s]);
       }
       if (br.kind == BranchKind::integral) {
-        integ_prev_in_ = x;
-        integ_inc = integ_increment(br.gain, x, x);
+        const std::int32_t xi = to_q31(x);
+        integ_prev_in_ = xi;
+        integ_inc = integ_increment(br.gain, xi, xi);
         has_integ = true;
       } else {
         sum_other += gain_out(br.gain, x);
@@ -266,21 +281,16 @@ class Controller<Q31> {
     std::int32_t integ_in = 0;
     std::int64_t integ_inc = 0;
     bool has_integ = false;
+    const std::int64_t x0 = static_cast<std::int64_t>(error) * kGuardOne;
     for (std::size_t b = 0; b < d_->n_branches; ++b) {
       const Branch<Q31>& br = d_->branches[b];
-      std::int32_t x = error;
-      for (std::size_t s = 0; s < br.n_sections; ++s) {
-        const Q31::Section& c = br.sections[s];
-        std::int64_t& v = v_[b][s];
-        const std::int32_t v_hi = q31::sat32(q31::shr_round(v, 31));
-        const std::int32_t y = section_out(c, x, v);
-        // |x - v_hi| < 2^32 and dp_q < 2^31: the product stays below 2^63.
-        v += q31::shr_round((static_cast<std::int64_t>(x) - v_hi) * c.dp_q, c.dp_sh);
-        x = y;
-      }
+      std::int64_t x = x0;
+      std::int64_t* v = v_[b];
+      const Q31::Section* c = br.sections;
+      for (std::size_t s = 0, n = br.n_sections; s < n; ++s) x = section(c[s], x, v[s]);
       if (br.kind == BranchKind::integral) {
-        integ_in = x;
-        integ_inc = integ_increment(br.gain, x, integ_prev_in_);
+        integ_in = to_q31(x);
+        integ_inc = integ_increment(br.gain, integ_in, integ_prev_in_);
         has_integ = true;
       } else {
         sum_other += gain_out(br.gain, x);
@@ -303,7 +313,7 @@ class Controller<Q31> {
       integ_ = q31::clamp64(integ_, lim_lo(), lim_hi());
       integ_prev_in_ = integ_in;
     }
-    const std::int64_t unsat = sum_other + q31::shr_round(integ_, 31);
+    const std::int64_t unsat = sum_other + q31::shr_round_bounded(integ_, 31);
     const std::int32_t u = static_cast<std::int32_t>(q31::clamp64(unsat, d_->out_min, d_->out_max));
     saturated_ = u >= d_->out_max || u <= d_->out_min;
     last_u_ = u;
@@ -317,21 +327,38 @@ class Controller<Q31> {
   std::int32_t last_command() const { return last_u_; }
 
  private:
-  // y = x + c * v, c = c_q 2^(c_exp - 31), v the Q62 state, with one rounding: v = vh 2^31 + vl
-  // (vh = floor(v / 2^31), 0 <= vl < 2^31), c v in units of 2^(c_exp - 62) Q31 LSB is
-  // c_q vh 2^31 + c_q vl; both products fit in 63 bits, the low one is brought to the high one's
-  // scale by floor_shr(., 31) (truncation below 2^(c_exp - 62) LSB), then rounded once to Q31.
-  static std::int32_t section_out(const Q31::Section& c, std::int32_t x, std::int64_t v) {
-    const std::int64_t vh = q31::floor_shr(v, 31);
-    const std::int64_t vl = v - vh * q31::kOne;
-    const std::int64_t acc = c.c_q * vh + q31::floor_shr(c.c_q * vl, 31);
-    return q31::sat32(static_cast<std::int64_t>(x) + q31::shr_round(acc, 31 - c.c_exp));
+  static constexpr int kGuardBits = 16;
+  static constexpr std::int64_t kGuardOne = std::int64_t{1} << kGuardBits;
+  static constexpr std::int64_t kSigMax = static_cast<std::int64_t>(q31::kMax) * kGuardOne;
+  static constexpr std::int64_t kSigMin = static_cast<std::int64_t>(q31::kMin) * kGuardOne;
+
+  // Bounds behind the overflow-free forms below: |x| <= 2^47; |v| <= 2^62 + 2^31 (a low-pass of
+  // signals within the Q31 range plus its rounding); |vh| <= 2^31 + 1, so |acc| < 2^62 + 2^33 and
+  // acc + 2^45 fits; |x 2^14 - v/2| <= 2^62 + 2^31; |d| <= 2^32 and dp_q < 2^31 give
+  // |d dp_q| <= 2^63 - 2^32, to which a rounding constant up to 2^31 (dp_sh <= 32) still adds
+  // without overflow; a deeper shift (dp_sh in 33..40) takes the general shr_round.
+  static std::int64_t section(const Q31::Section& c, std::int64_t x, std::int64_t& v) {
+    const std::int64_t vv = v;
+    const std::int64_t vh = vv >> 31;
+    const std::int64_t vl = vv & 0x7FFFFFFF;
+    const std::int64_t acc = c.c_q * vh + ((c.c_q * vl) >> 31);
+    const int sc = 15 - c.c_exp;
+    const std::int64_t cv = sc > 0 ? q31::shr_round_bounded(acc, sc) : acc;
+    const std::int64_t d = q31::shr_round_bounded(x * (std::int64_t{1} << 14) - (vv >> 1), 30);
+    const std::int64_t p = d * c.dp_q;
+    const int sd = c.dp_sh;
+    v = vv + (sd == 0 ? p : sd <= 32 ? (p + (std::int64_t{1} << (sd - 1))) >> sd : q31::shr_round(p, sd));
+    const std::int64_t y = x + cv;
+    return y > kSigMax ? kSigMax : (y < kSigMin ? kSigMin : y);
   }
+  static std::int32_t to_q31(std::int64_t x) { return q31::sat32(q31::shr_round_bounded(x, kGuardBits)); }
   // Branch outputs are not saturated to int32: the derivative of a step may be many full scales
-  // while P + I + D is inside the limits; only the final command saturates. |g_q x| < 2^62, so
+  // while P + I + D is inside the limits; only the final command saturates. |g_q xh| < 2^62, so
   // the result fits in int64 and the sum of three branches cannot overflow.
-  static std::int64_t gain_out(const Q31::Gain& g, std::int32_t x) {
-    return q31::shr_round(static_cast<std::int64_t>(x) * g.q, 31 - g.exp);
+  static std::int64_t gain_out(const Q31::Gain& g, std::int64_t x) {
+    const std::int64_t xh = x >> kGuardBits;
+    const std::int64_t xl = x & (kGuardOne - 1);
+    return q31::shr_round(g.q * xh + ((g.q * xl) >> kGuardBits), 31 - g.exp);
   }
   // Q62 increment gain * (x + x_prev), gain = q 2^(exp - 31) with exp <= -1:
   // (x + x_prev) 2^31 * q 2^(exp - 31) = (x + x_prev) q 2^exp, |(x + x_prev) q| < 2^63, so the

@@ -8,8 +8,11 @@
 //   * Products are exact (int32 x int32 -> int64, or int64 x int32 kept below 2^63 by the caller).
 //   * shr_round(x, s) = floor((x + 2^(s-1)) / 2^s), i.e. round to nearest, ties towards +infinity,
 //     exact for every int64 x (computed as floor(x / 2^s) plus the bit below, so x + 2^(s-1) is
-//     never formed and cannot overflow), and without right-shifting a negative number
-//     (implementation-defined before C++20).
+//     never formed and cannot overflow). shr_round_bounded is the same function with one shift
+//     fewer, for operands the caller has proven to lie below 2^62 in magnitude.
+//   * floor(x / 2^s) is x >> s: arithmetic right shift of a negative number is defined since C++20
+//     and is what every C++17 compiler we target does; the static_assert below makes a compiler
+//     that did otherwise refuse the header rather than compute different bits.
 //   * sat32(x) clamps an int64 into [INT32_MIN, INT32_MAX]; nothing ever wraps.
 // Freestanding: no heap, no exceptions, no library calls.
 #include <cstdint>
@@ -20,21 +23,24 @@ inline constexpr std::int32_t kMax = INT32_MAX;
 inline constexpr std::int32_t kMin = INT32_MIN;
 inline constexpr std::int64_t kOne = std::int64_t{1} << 31;  // 1.0 in Q31 (not representable in int32)
 
-// floor(x / 2^s) for 0 <= s <= 63, defined for negative x without relying on arithmetic shift.
-constexpr std::int64_t floor_shr(std::int64_t x, int s) {
-  if (s <= 0) return x;
-  if (x >= 0) return x >> s;
-  // For x < 0, ~x = -x - 1 >= 0, and floor(x / 2^s) = ~(floor((-x - 1) / 2^s)).
-  return ~((~x) >> s);
-}
+static_assert((std::int64_t{-3} >> 1) == -2 && (std::int32_t{-3} >> 1) == -2,
+              "fopid runtime: Q31 arithmetic needs an arithmetic (flooring) right shift");
+
+// floor(x / 2^s) for 0 <= s <= 63.
+constexpr std::int64_t floor_shr(std::int64_t x, int s) { return s <= 0 ? x : x >> s; }
 
 // Round-to-nearest (ties up) right shift by s in [0, 63]; s = 0 returns x unchanged.
 // floor((x + 2^(s-1)) / 2^s) = floor(x / 2^s) + [the remainder of x / 2^s is >= 2^(s-1)], and that
 // bracket is the lowest bit of floor(x / 2^(s-1)).
 constexpr std::int64_t shr_round(std::int64_t x, int s) {
   if (s <= 0) return x;
-  const std::int64_t below = floor_shr(x, s - 1);
-  return floor_shr(x, s) + (below % 2 != 0 ? 1 : 0);
+  return (x >> s) + ((x >> (s - 1)) & 1);
+}
+
+// The same value as shr_round(x, s) for s in [1, 62] when |x| + 2^(s-1) < 2^63 (the caller
+// proves it): then x + 2^(s-1) cannot overflow and one shift suffices.
+constexpr std::int64_t shr_round_bounded(std::int64_t x, int s) {
+  return (x + (std::int64_t{1} << (s - 1))) >> s;
 }
 
 constexpr std::int32_t sat32(std::int64_t x) {

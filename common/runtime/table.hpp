@@ -18,7 +18,7 @@
 // Stored coefficients per realisation:
 //   Float32 / Float64: dp, c, gain as floating-point numbers.
 //   Q31:   dp = dp_q * 2^-(31 + dp_sh), dp_q in [1, 2^31 - 1], dp_sh in [0, 40]
-//          c  = c_q * 2^(c_exp - 31),   c_exp in [-31, 31]
+//          c  = c_q * 2^(c_exp - 31),   c_exp in [-31, 15]
 //          gain = g_q * 2^(g_exp - 31), g_exp in [-31, 31]; for the integral branch (gain applied to
 //          each integrator increment, i.e. gain * (x[n] + x[n-1]) is added) g_exp in [-62, -1], so
 //          |gain| < 1/2 (Ki * Ts / 2 with the cascade's high-frequency gain, far below that).
@@ -253,7 +253,8 @@ template <>
 struct Checker<Q31> {
   static constexpr bool section(const Q31::Section& s) {
     if (s.dp_q <= 0 || s.dp_sh < 0 || s.dp_sh > 40) return false;
-    return s.c_exp >= -31 && s.c_exp <= 31;
+    // c_exp <= 15 (|c| < 2^15): the runtime forms c v in Q47 (controller.hpp).
+    return s.c_exp >= -31 && s.c_exp <= 15;
   }
   static constexpr bool gain(const Q31::Gain& g, BranchKind k) {
     if (k == BranchKind::integral) return g.exp >= -62 && g.exp <= -1;

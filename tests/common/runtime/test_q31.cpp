@@ -41,6 +41,19 @@ TEST(Q31, ShrRoundMatchesExactDefinition) {
   }
 }
 
+TEST(Q31, ShrRoundBoundedMatchesExactDefinitionInItsRange) {
+  std::mt19937_64 rng(11);
+  for (int i = 0; i < 200000; ++i) {
+    const int s = 1 + static_cast<int>(rng() % 61);
+    // |x| + 2^(s-1) < 2^63: draw |x| below 2^62.
+    const auto x = static_cast<std::int64_t>((rng() >> 2) >> (rng() % 62));
+    const std::int64_t sx = (rng() & 1u) ? x : -x;
+    ASSERT_EQ(q31::shr_round_bounded(sx, s), ref_shr_round(sx, s)) << sx << " >> " << s;
+  }
+  EXPECT_EQ(q31::shr_round_bounded(-(std::int64_t{1} << 62), 31), -(std::int64_t{1} << 31));
+  EXPECT_EQ(q31::shr_round_bounded((std::int64_t{1} << 62) - 1, 62), 1);
+}
+
 TEST(Q31, ShrRoundIsExactAtTheEndsOfTheRange) {
   // x + 2^(s-1) would overflow int64 here; the result must still be the exact rounded quotient.
   EXPECT_EQ(q31::shr_round(INT64_MAX, 1), std::int64_t{1} << 62);

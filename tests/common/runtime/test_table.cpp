@@ -100,4 +100,11 @@ TEST(TableValidation, Q31RangesAreChecked) {
   t.designs[0].branches[0].sections[0] = {0, 3, 0, 0};  // dp = 0
   t.checksum = rt::content_checksum(t);
   EXPECT_EQ(rt::validate(t), rt::TableStatus::bad_section);
+  // |c| < 2^15 (c_exp <= 15): the runtime forms c v in Q47 with int64 headroom for exactly that.
+  t.designs[0].branches[0].sections[0] = {1 << 30, 3, 1 << 30, 15};
+  t.checksum = rt::content_checksum(t);
+  EXPECT_EQ(rt::validate(t), rt::TableStatus::ok);
+  t.designs[0].branches[0].sections[0] = {1 << 30, 3, 1 << 30, 16};
+  t.checksum = rt::content_checksum(t);
+  EXPECT_EQ(rt::validate(t), rt::TableStatus::bad_section);
 }

@@ -123,13 +123,10 @@ TEST(TimeDomain, Float32AndQ31StayWithin1e4OfFullScaleOfFloat64) {
       for (double e : rq.input) emax = std::max(emax, std::fabs(e));
       EXPECT_LT(emax, kErrorFs) << "the Q31 error input must not clip";
       EXPECT_LE(err32 / kCommandFs, 1e-4) << pd.id << " Ts " << ts;
-      // Acceptance asks 1e-4 of full scale. Met by every case but Q31 C1 at 0.1 ms, measured at
-      // 1.32e-4: one 0.5 LSB rounding per section output, times the derivative branch's gain
-      // (Kd wh^mu Efs/Ufs ~ 7e4 in the Q31 domain), over 12 sections. Closing the gap needs
-      // 64-bit signals between the derivative's sections; until then that case is held to the
-      // measured bound so that a regression still fails.
-      const double q31_bound = (pd.id == "C1" && ts < 5e-4) ? 1.4e-4 : 1e-4;
-      EXPECT_LE(errq / kCommandFs, q31_bound) << pd.id << " Ts " << ts;
+      // Q31 C1 at 0.1 ms is the hard case: the derivative branch's gain (Kd wh^mu Efs/Ufs ~ 7e4 in
+      // the Q31 domain) amplifies any rounding between its 12 sections; the runtime carries Q47
+      // signals between sections (measured 1.1e-5; rounding each section output to Q31 gave 1.3e-4).
+      EXPECT_LE(errq / kCommandFs, 1e-4) << pd.id << " Ts " << ts;
       // The scenario must move the loop: a command that stays near zero would prove nothing.
       EXPECT_GT(umax, 1.0);
       std::printf("[ realise  ] %s Ts=%g: 60 s scenario, max |u - u64| / FS: float32 %.2e, q31 %.2e (max |u| %.2f pu, max |e| %.2f pu)\n",

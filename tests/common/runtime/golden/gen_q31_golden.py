@@ -24,17 +24,22 @@ def clamp(x, lo, hi):
     return max(lo, min(hi, x))
 
 
-# Design: P + integral (2 sections, one very slow pole) + derivative (2 sections + differentiator).
+# Design: P + integral (3 sections: one very slow pole, one beyond the 2^-32 shift, one with a
+# positive c) + derivative (2 sections + differentiator, gain 2^4 range).
 OUT_MIN, OUT_MAX = -(1 << 30), (3 << 29)          # -0.5 .. +0.75 of command full scale
 BRANCHES = [
     # kind (0 P, 1 I, 2 D), gain q, gain exp, sections [(dp_q, dp_sh, c_q, c_exp)]
     (0, 1288490189, 0, []),                                        # 0.6
     (1, 1717986918, -9, [(1407374884, 15, -858993459, 0),          # dp ~ 2e-5, c = -0.4
-                         (1374389535, 6, -1073741824, 0)]),        # dp ~ 1e-2, c = -0.5
+                         (1374389535, 6, -1073741824, 0),          # dp ~ 1e-2, c = -0.5
+                         (1099511628, 34, 1503238554, 2)]),        # dp ~ 3e-11, c = +2.8
     (2, 1374389535, 4, [(1717986918, 3, -644245094, 0),            # dp = 0.1, c = -0.3
-                        (1288490189, 1, -429496730, 0),            # dp = 0.3, c = -0.2
+                        (1288490189, 1, -1717986918, -2),          # dp = 0.3, c = -0.2
                         (1503238554, 1, INT32_MIN, 0)]),           # differentiator: c = -1
 ]
+
+G = 16                                             # guard bits: signals between sections are Q47
+SIG_MIN, SIG_MAX = INT32_MIN << G, INT32_MAX << G
 
 
 class Ctl:
@@ -49,21 +54,23 @@ class Ctl:
         integ_in = 0
         has_i = False
         for b, (kind, gq, gexp, secs) in enumerate(BRANCHES):
-            x = e
+            x = e << G                                  # Q47
             for s, (dpq, dpsh, cq, cexp) in enumerate(secs):
-                v = self.v[b][s]
-                vhi = sat32(shr_round(v, 31))
-                # c * v from the full Q62 state, rounded once (the low 31 bits truncated first)
+                v = self.v[b][s]                        # Q62
+                # c * v from the full Q62 state: the low 31 bits' product truncated, then one rounding
                 vh, vl = v >> 31, v - ((v >> 31) << 31)
-                y = sat32(x + shr_round(cq * vh + ((cq * vl) >> 31), 31 - cexp))
-                self.v[b][s] = v + shr_round((x - vhi) * dpq, dpsh)
+                y = clamp(x + shr_round(cq * vh + ((cq * vl) >> 31), 15 - cexp), SIG_MIN, SIG_MAX)
+                # x - v rounded once to Q31 (v's lowest bit dropped), times dp
+                d = shr_round((x << 14) - (v >> 1), 30)
+                self.v[b][s] = v + shr_round(d * dpq, dpsh)
                 x = y
             if kind == 1:
-                integ_in = x
-                inc = shr_round((x + self.prev) * gq, -gexp)
+                integ_in = sat32(shr_round(x, G))
+                inc = shr_round((integ_in + self.prev) * gq, -gexp)
                 has_i = True
             else:
-                other += shr_round(x * gq, 31 - gexp)      # branch outputs are not saturated
+                xh, xl = x >> G, x - ((x >> G) << G)    # branch outputs are not saturated
+                other += shr_round(gq * xh + ((gq * xl) >> G), 31 - gexp)
         lo, hi = OUT_MIN << 31, OUT_MAX << 31
         if has_i:
             # Anti-windup: cut an outward increment at the headroom left by the other branches.
