@@ -22,9 +22,17 @@
 //     error changes sign.
 //   * Float realisations: a NaN or infinite error is not used; the step returns the last command,
 //     leaves every state untouched and raises the (sticky) fault flag. Q31 inputs cannot be NaN.
-//   * Float realisations accumulate each state with a compensated (Kahan) sum, so increments
+//   * Float realisations accumulate slow states with a compensated (Kahan) sum, so increments
 //     dp * (x - v) of 1e-6 relative size are not lost against a state of order 1; this needs
-//     IEEE arithmetic without reassociation, hence the -ffast-math guard below.
+//     IEEE arithmetic without reassociation, hence the -ffast-math guard below. Error bound
+//     behind the choice: a plain sum v += dp (x - v) rounds by at most u |v| per step (u = 2^-24
+//     in float32), and the section's own recursion (pole 1 - dp) accumulates that to at most
+//     u max|v| / dp. Sections with dp >= 2^-6 keep that below 2^-18 of the state's range and use
+//     the plain sum; slower ones, and every section of the integral branch (whose integrator
+//     would integrate a biased, stagnating state error), are compensated. Decided per section in
+//     the constructor (the compensated ones must form the leading run of a branch, as the
+//     emitter orders sections by increasing dp; a fast section before a slow one stays
+//     compensated).
 //   * Q31: states are Q62 and signals between sections Q47, both in int64; every product exact
 //     in 64 bits, every rounding is q31::shr_round (nearest, ties up) except the documented
 //     floors of the split products (section), every narrowing clamps: bit-exact on all platforms. Branch outputs are summed in
@@ -52,12 +60,18 @@ class Controller<FloatRealization<T, Id>> {
   using Realization = FloatRealization<T, Id>;
   using Signal = T;
 
-  explicit Controller(const Design<Realization>& design) : d_(&design) { reset(); }
+  explicit Controller(const Design<Realization>& design) : d_(&design) {
+    prepare();
+    reset();
+  }
+
+  // Sections at or above this dp take the plain state sum (bound in the header comment).
+  static constexpr T kPlainSumMinDp = T{1} / T{64};
 
   // All states to zero: output 0 for zero error. Clears the fault flag.
   void reset() {
     for (auto& br : st_) {
-      for (auto& s : br) s = Acc{};
+      for (auto& s : br) s.hi = s.lo = T{0};
     }
     integ_ = Acc{};
     integ_prev_in_ = T{0};
@@ -106,6 +120,7 @@ class Controller<FloatRealization<T, Id>> {
   void select(const Design<Realization>& design, T error_now) {
     const T u = last_u_;
     d_ = &design;
+    prepare();
     start(u, error_now);
   }
 
@@ -121,13 +136,25 @@ class Controller<FloatRealization<T, Id>> {
     for (std::size_t b = 0; b < d_->n_branches; ++b) {
       const Branch<Realization>& br = d_->branches[b];
       T x = error;
-      for (std::size_t s = 0; s < br.n_sections; ++s) {
-        const typename Realization::Section& c = br.sections[s];
-        Acc& v = st_[b][s];
+      Cell* v = st_[b];
+      Cell* const vk = v + n_compensated_[b];
+      Cell* const vn = v + br.n_sections;
+      for (; v != vk; ++v) {
         // (x + c v.hi) + c v.lo: for the differentiator (c = -1) x - v.hi is exact when x and v
         // are close, and adding the compensation keeps the small difference accurate.
-        const T y = (x + c.c * v.hi) + c.c * v.lo;
-        kahan_add(v, c.dp * ((x - v.hi) - v.lo));
+        const T hi = v->hi, lo = v->lo, c = v->c;
+        const T y = (x + c * hi) + c * lo;
+        // Kahan: the state's value is hi + lo.
+        const T inc = v->dp * ((x - hi) - lo) + lo;
+        const T t = hi + inc;
+        v->lo = inc - (t - hi);
+        v->hi = t;
+        x = y;
+      }
+      for (; v != vn; ++v) {
+        const T hi = v->hi;
+        const T y = x + v->c * hi;
+        v->hi = hi + v->dp * (x - hi);
         x = y;
       }
       if (br.kind == BranchKind::integral) {
@@ -190,9 +217,34 @@ class Controller<FloatRealization<T, Id>> {
     faulted_ = true;
     ++fault_count_;
   }
+  // Copies each section's coefficients next to its state (one block load per section on the
+  // target) and decides which sections are compensated.
+  void prepare() {
+    for (std::size_t b = 0; b < kMaxBranches; ++b) {
+      std::size_t nk = 0;
+      if (b < d_->n_branches) {
+        const Branch<Realization>& br = d_->branches[b];
+        for (std::size_t s = 0; s < br.n_sections && s < kMaxSections; ++s) {
+          st_[b][s].dp = br.sections[s].dp;
+          st_[b][s].c = br.sections[s].c;
+          if (br.kind == BranchKind::integral || !(br.sections[s].dp >= kPlainSumMinDp)) nk = s + 1;
+        }
+      }
+      n_compensated_[b] = nk;
+    }
+  }
+
+  // A section's state (hi + lo, lo = 0 for plain sums) and its coefficients.
+  struct Cell {
+    T hi{0};
+    T lo{0};
+    T dp{0};
+    T c{0};
+  };
 
   const Design<Realization>* d_;
-  Acc st_[kMaxBranches][kMaxSections]{};
+  std::size_t n_compensated_[kMaxBranches]{};
+  Cell st_[kMaxBranches][kMaxSections]{};
   Acc integ_{};
   T integ_prev_in_{0};
   T bias_{0};
@@ -204,16 +256,16 @@ class Controller<FloatRealization<T, Id>> {
 
 // ---- Q31 ----------------------------------------------------------------------------------------
 // Signals between the sections of a branch are Q47 in int64 (16 guard bits below the Q31 LSB,
-// clamped to the Q31 range [-1, 1 - 2^-31] of full scale, as a saturating Q31 signal would be):
+// clamped to the symmetric Q31 range [-(1 - 2^-31), 1 - 2^-31] of full scale, clampQ47):
 // rounding every section output to Q31 instead costs 0.5 LSB per section, which the derivative
 // branch's gain (Kd wh^mu Efs / Ufs, about 7e4 for C1 at 0.1 ms) turns into 1.3e-4 of the command
 // full scale over 12 sections. States are Q62 in int64. Per section, input x (Q47), state v (Q62):
 //   acc  = c_q vh + floor(c_q vl / 2^31),  vh = floor(v / 2^31), vl = v - vh 2^31 in [0, 2^31)
 //          (c v in units of 2^(c_exp - 62) of full scale, truncated once below 2^(c_exp - 62))
 //   y    = clampQ47(x + shr_round(acc, 15 - c_exp))                      requires c_exp <= 15
-//   d    = shr_round(x 2^14 - floor(v / 2), 30)      x - v rounded once to Q31 (|d| <= 2^32)
+//   d    = shr_round(x - floor(v / 2^15), 16)       x - v rounded once to Q31 (|d| <= 2^32)
 //   v   += shr_round(d dp_q, dp_sh)
-// Branch input x = e 2^16. Branch output (P, D): shr_round(g_q xh + floor(g_q xl / 2^16), 31 - g_exp)
+// Branch input x = max(e, -(2^31 - 1)) 2^16. Branch output (P, D): shr_round(g_q xh + floor(g_q xl / 2^16), 31 - g_exp)
 // with xh = floor(x / 2^16), xl = x - xh 2^16, in Q31 of the command, int64, unsaturated. The
 // integral branch's output is rounded to Q31, xi = shr_round(x, 16), and feeds the integrator.
 template <>
@@ -222,7 +274,10 @@ class Controller<Q31> {
   using Realization = Q31;
   using Signal = std::int32_t;
 
-  explicit Controller(const Design<Q31>& design) : d_(&design) { reset(); }
+  explicit Controller(const Design<Q31>& design) : d_(&design) {
+    prepare();
+    reset();
+  }
 
   void reset() {
     for (auto& br : v_) {
@@ -243,7 +298,7 @@ class Controller<Q31> {
     bool has_integ = false;
     for (std::size_t b = 0; b < d_->n_branches; ++b) {
       const Branch<Q31>& br = d_->branches[b];
-      std::int64_t x = static_cast<std::int64_t>(error0) * kGuardOne;
+      std::int64_t x = input(error0);
       for (std::size_t s = 0; s < br.n_sections; ++s) {
         // Steady state for a constant input: v = x (Q62), so d = 0.
         v_[b][s] = x * (q31::kOne / kGuardOne);
@@ -273,6 +328,7 @@ class Controller<Q31> {
   void select(const Design<Q31>& design, std::int32_t error_now) {
     const std::int32_t u = last_u_;
     d_ = &design;
+    prepare();
     start(u, error_now);
   }
 
@@ -281,13 +337,18 @@ class Controller<Q31> {
     std::int32_t integ_in = 0;
     std::int64_t integ_inc = 0;
     bool has_integ = false;
-    const std::int64_t x0 = static_cast<std::int64_t>(error) * kGuardOne;
+    const std::int64_t x0 = input(error);
     for (std::size_t b = 0; b < d_->n_branches; ++b) {
       const Branch<Q31>& br = d_->branches[b];
       std::int64_t x = x0;
       std::int64_t* v = v_[b];
       const Q31::Section* c = br.sections;
-      for (std::size_t s = 0, n = br.n_sections; s < n; ++s) x = section(c[s], x, v[s]);
+      const std::size_t n = br.n_sections;
+      if (short_shifts_[b]) {
+        for (std::size_t s = 0; s < n; ++s) x = section<true>(c[s], x, v[s]);
+      } else {
+        for (std::size_t s = 0; s < n; ++s) x = section(c[s], x, v[s]);
+      }
       if (br.kind == BranchKind::integral) {
         integ_in = to_q31(x);
         integ_inc = integ_increment(br.gain, integ_in, integ_prev_in_);
@@ -330,27 +391,49 @@ class Controller<Q31> {
   static constexpr int kGuardBits = 16;
   static constexpr std::int64_t kGuardOne = std::int64_t{1} << kGuardBits;
   static constexpr std::int64_t kSigMax = static_cast<std::int64_t>(q31::kMax) * kGuardOne;
-  static constexpr std::int64_t kSigMin = static_cast<std::int64_t>(q31::kMin) * kGuardOne;
 
-  // Bounds behind the overflow-free forms below: |x| <= 2^47; |v| <= 2^62 + 2^31 (a low-pass of
-  // signals within the Q31 range plus its rounding); |vh| <= 2^31 + 1, so |acc| < 2^62 + 2^33 and
-  // acc + 2^45 fits; |x 2^14 - v/2| <= 2^62 + 2^31; |d| <= 2^32 and dp_q < 2^31 give
-  // |d dp_q| <= 2^63 - 2^32, to which a rounding constant up to 2^31 (dp_sh <= 32) still adds
-  // without overflow; a deeper shift (dp_sh in 33..40) takes the general shr_round.
+
+  // Bounds behind the overflow-free forms below. Signals: |x| <= K = (2^31 - 1) 2^16 (symmetric,
+  // so that x 2^15, the state's target, is within 2^62 - 2^31 of zero). State: v moves towards
+  // x 2^15 by dp < 1 of the distance, and the roundings of d (half a Q31 LSB = 2^30 in Q62) and of
+  // the increment (half a Q62 LSB) let it overshoot by at most 2^30 + 1, so |v| < 2^62 - 2^30 and
+  // vh = floor(v / 2^31) is an int32: every product of c_q with vh or vl is one 32 x 32 multiply.
+  // |acc| < 2^62 + 2^31, so acc + 2^45 fits; |x - v / 2^15| <= 2^48 + 1, so |d| <= 2^32 and,
+  // with dp_q < 2^31, |d dp_q| <= 2^63 - 2^32, to which a rounding constant up to 2^30
+  // (dp_sh <= 31) still adds without overflow; a deeper shift (dp_sh 32..40) takes shr_round.
+  // Short: every shift of this branch is in [1, 31] (checked by prepare()), so the range tests
+  // drop out of the loop; the general form computes the same value for any valid section.
+  template <bool Short = false>
   static std::int64_t section(const Q31::Section& c, std::int64_t x, std::int64_t& v) {
     const std::int64_t vv = v;
-    const std::int64_t vh = vv >> 31;
-    const std::int64_t vl = vv & 0x7FFFFFFF;
-    const std::int64_t acc = c.c_q * vh + ((c.c_q * vl) >> 31);
+    const auto vh = static_cast<std::int32_t>(vv >> 31);
+    const auto vl = static_cast<std::int32_t>(vv & 0x7FFFFFFF);
+    const std::int64_t acc = static_cast<std::int64_t>(c.c_q) * vh + ((static_cast<std::int64_t>(c.c_q) * vl) >> 31);
     const int sc = 15 - c.c_exp;
-    const std::int64_t cv = sc > 0 ? q31::shr_round_bounded(acc, sc) : acc;
-    const std::int64_t d = q31::shr_round_bounded(x * (std::int64_t{1} << 14) - (vv >> 1), 30);
+    const std::int64_t cv = Short ? q31::shr_round_short(acc, sc)
+                            : sc <= 0 ? acc : sc < 32 ? q31::shr_round_short(acc, sc) : q31::shr_round_bounded(acc, sc);
+    const std::int64_t d = q31::shr_round_short(x - (vv >> 15), 16);
     const std::int64_t p = d * c.dp_q;
     const int sd = c.dp_sh;
-    v = vv + (sd == 0 ? p : sd <= 32 ? (p + (std::int64_t{1} << (sd - 1))) >> sd : q31::shr_round(p, sd));
+    v = vv + (Short ? q31::shr_round_short(p, sd)
+                    : sd == 0 ? p : sd < 32 ? q31::shr_round_short(p, sd) : q31::shr_round(p, sd));
     const std::int64_t y = x + cv;
-    return y > kSigMax ? kSigMax : (y < kSigMin ? kSigMin : y);
+    // One unsigned compare for the common in-range case: y in [-K, K] <=> y + K in [0, 2K].
+    if (static_cast<std::uint64_t>(y + kSigMax) <= static_cast<std::uint64_t>(2 * kSigMax)) return y;
+    return y < 0 ? -kSigMax : kSigMax;
   }
+  void prepare() {
+    for (std::size_t b = 0; b < kMaxBranches; ++b) {
+      bool ok = b < d_->n_branches;
+      for (std::size_t s = 0; ok && s < d_->branches[b].n_sections; ++s) {
+        const Q31::Section& c = d_->branches[b].sections[s];
+        ok = c.c_exp >= -16 && c.c_exp <= 14 && c.dp_sh >= 1 && c.dp_sh <= 31;
+      }
+      short_shifts_[b] = ok;
+    }
+  }
+  // INT32_MIN enters as -(2^31 - 1): the signal range is symmetric (see section).
+  static std::int64_t input(std::int32_t e) { return (e == q31::kMin ? -q31::kMax : e) * kGuardOne; }
   static std::int32_t to_q31(std::int64_t x) { return q31::sat32(q31::shr_round_bounded(x, kGuardBits)); }
   // Branch outputs are not saturated to int32: the derivative of a step may be many full scales
   // while P + I + D is inside the limits; only the final command saturates. |g_q xh| < 2^62, so
@@ -372,6 +455,7 @@ class Controller<Q31> {
 
   const Design<Q31>* d_;
   std::int64_t v_[kMaxBranches][kMaxSections]{};
+  bool short_shifts_[kMaxBranches]{};
   std::int64_t integ_{0};
   std::int32_t integ_prev_in_{0};
   std::int32_t bias_{0};

@@ -43,6 +43,18 @@ constexpr std::int64_t shr_round_bounded(std::int64_t x, int s) {
   return (x + (std::int64_t{1} << (s - 1))) >> s;
 }
 
+// The same value again for s in [1, 31] under the same bound, written on 32-bit halves: a 64-bit
+// shift by a run-time count is a branchy sequence or a library call on a 32-bit core, a shift
+// known to be below 32 is four instructions.
+constexpr std::int64_t shr_round_short(std::int64_t x, int s) {
+  const std::int64_t t = x + static_cast<std::int64_t>(std::uint32_t{1} << (s - 1));
+  const auto lo = static_cast<std::uint32_t>(t);
+  const auto hi = static_cast<std::int32_t>(t >> 32);
+  const std::uint32_t rlo = (lo >> s) | (static_cast<std::uint32_t>(hi) << (32 - s));
+  const std::int32_t rhi = hi >> s;
+  return static_cast<std::int64_t>((static_cast<std::uint64_t>(static_cast<std::uint32_t>(rhi)) << 32) | rlo);
+}
+
 constexpr std::int32_t sat32(std::int64_t x) {
   if (x > kMax) return kMax;
   if (x < kMin) return kMin;

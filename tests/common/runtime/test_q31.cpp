@@ -49,6 +49,9 @@ TEST(Q31, ShrRoundBoundedMatchesExactDefinitionInItsRange) {
     const auto x = static_cast<std::int64_t>((rng() >> 2) >> (rng() % 62));
     const std::int64_t sx = (rng() & 1u) ? x : -x;
     ASSERT_EQ(q31::shr_round_bounded(sx, s), ref_shr_round(sx, s)) << sx << " >> " << s;
+    if (s < 32) {
+      ASSERT_EQ(q31::shr_round_short(sx, s), ref_shr_round(sx, s)) << sx << " >> " << s;
+    }
   }
   EXPECT_EQ(q31::shr_round_bounded(-(std::int64_t{1} << 62), 31), -(std::int64_t{1} << 31));
   EXPECT_EQ(q31::shr_round_bounded((std::int64_t{1} << 62) - 1, 62), 1);

@@ -39,7 +39,7 @@ BRANCHES = [
 ]
 
 G = 16                                             # guard bits: signals between sections are Q47
-SIG_MIN, SIG_MAX = INT32_MIN << G, INT32_MAX << G
+SIG_MIN, SIG_MAX = -(INT32_MAX << G), INT32_MAX << G   # symmetric
 
 
 class Ctl:
@@ -54,15 +54,16 @@ class Ctl:
         integ_in = 0
         has_i = False
         for b, (kind, gq, gexp, secs) in enumerate(BRANCHES):
-            x = e << G                                  # Q47
+            x = max(e, -INT32_MAX) << G                 # Q47
             for s, (dpq, dpsh, cq, cexp) in enumerate(secs):
                 v = self.v[b][s]                        # Q62
                 # c * v from the full Q62 state: the low 31 bits' product truncated, then one rounding
                 vh, vl = v >> 31, v - ((v >> 31) << 31)
                 y = clamp(x + shr_round(cq * vh + ((cq * vl) >> 31), 15 - cexp), SIG_MIN, SIG_MAX)
-                # x - v rounded once to Q31 (v's lowest bit dropped), times dp
-                d = shr_round((x << 14) - (v >> 1), 30)
+                # x - v rounded once to Q31 (v taken to Q47 by a floor), times dp
+                d = shr_round(x - (v >> 15), 16)
                 self.v[b][s] = v + shr_round(d * dpq, dpsh)
+                assert -(1 << 62) <= self.v[b][s] < (1 << 62), "state bound of controller.hpp violated"
                 x = y
             if kind == 1:
                 integ_in = sat32(shr_round(x, G))
