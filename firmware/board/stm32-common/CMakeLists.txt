@@ -1,8 +1,9 @@
-# Shared by stm32f407 and stm32f103: bxCAN driver, control timer, watchdog, application glue.
+# Shared by stm32f407 and stm32f103: bxCAN driver, control timer, watchdog, the board program
+# (board_runtime.cpp over the chip seam chip.hpp), application glue.
 include_guard(GLOBAL)
 add_subdirectory("${CMAKE_CURRENT_LIST_DIR}/../cortex-m" "${CMAKE_BINARY_DIR}/board-cortex-m")
 
-add_library(fopid_stm32 OBJECT "${CMAKE_CURRENT_LIST_DIR}/bxcan.cpp")
+add_library(fopid_stm32 OBJECT "${CMAKE_CURRENT_LIST_DIR}/bxcan.cpp" "${CMAKE_CURRENT_LIST_DIR}/board_runtime.cpp")
 target_link_libraries(fopid_stm32 PUBLIC fopid_cortex_m fopid_common)
 fopid_warnings(fopid_stm32)
 

@@ -1,5 +1,5 @@
 #pragma once
-// The seam between the STM32 board files (pins, clocks, interrupts: one per chip) and the
+// The seam between the STM32 board program (board_runtime.cpp over chip.hpp) and the
 // application glue (app_main.cpp: the same for both chips, numeric type chosen by the core).
 #include <cstddef>
 #include <cstdint>

@@ -1,24 +1,16 @@
-// Clock tree of the STM32F407 to 168 MHz from the 8 MHz HSE crystal (RM0090 section 7.2).
-#include "firmware/board/stm32f407/clock.hpp"
-
+// Clock tree of the STM32F407 to 168 MHz from the 8 MHz HSE crystal (RM0090 section 7.2), and the
+// chip traits that follow from it.
 #include "firmware/board/cortex-m/mmio.hpp"
+#include "firmware/board/stm32-common/chip.hpp"
+#include "firmware/board/stm32-common/rcc.hpp"
 #include "firmware/board/stm32f407/registers.hpp"
 
-namespace fopid::board::f407 {
+namespace fopid::board {
 
-namespace {
-constexpr std::uint32_t kPollBudget = 2000000;  // HSE start-up is specified below 2 ms
-bool wait_set(std::uintptr_t address, std::uint32_t mask) {
-  for (std::uint32_t i = 0; i < kPollBudget; ++i) {
-    if ((reg32(address) & mask) == mask) return true;
-  }
-  return false;
-}
-}  // namespace
-
-bool start_clock_tree() {
-  set_bits(kRccCr, kCrHseOn);
-  if (!wait_set(kRccCr, kCrHseRdy)) return false;  // no crystal: stay on HSI, report
+bool chip::start_clock_tree() {
+  using namespace f407;
+  constexpr std::uint32_t kPollBudget = 2000000;  // HSE start-up is specified below 2 ms
+  if (!rcc::start_hse(kRccCr, kPollBudget)) return false;  // no crystal: stay on HSI, report
 
   set_bits(kRccApb1enr, kApb1enrPwr);
   set_bits(kPwrCr, kPwrCrVos);
@@ -30,20 +22,10 @@ bool start_clock_tree() {
   reg32(kRccCfgr) = kCfgrPpre1Div4 | kCfgrPpre2Div2;  // AHB /1, still on HSI
   // PLLP field encodes P = 2, 4, 6, 8 as 0..3.
   reg32(kRccPllcfgr) = kPllM | (kPllN << 6) | (((kPllP / 2) - 1) << 16) | kPllcfgrSrcHse | (kPllQ << 24);
-  set_bits(kRccCr, kCrPllOn);
-  if (!wait_set(kRccCr, kCrPllRdy)) return false;
-
-  write_field(kRccCfgr, 3u, kCfgrSwPll);
-  for (std::uint32_t i = 0; i < kPollBudget; ++i) {
-    if ((reg32(kRccCfgr) & kCfgrSwsMask) == kCfgrSwsPll) return true;
-  }
-  return false;
+  if (!rcc::start_pll(kRccCr, kPollBudget)) return false;
+  return rcc::switch_sysclk_to_pll(kRccCfgr, kPollBudget);
 }
 
-bool reset_was_watchdog() {
-  const bool iwdg = (reg32(kRccCsr) & kCsrIwdgRstf) != 0;
-  set_bits(kRccCsr, kCsrRmvf);
-  return iwdg;
-}
+const chip::Traits chip::kTraits{f407::kRccCsr, f407::kTim2Hz, f407::kCan500k};
 
-}  // namespace fopid::board::f407
+}  // namespace fopid::board

@@ -3,6 +3,8 @@
 // F427/437, F429/439 reference manual); section named per group.
 #include <cstdint>
 
+#include "firmware/board/stm32-common/bxcan_timing.hpp"
+
 namespace fopid::board::f407 {
 
 // 7.3.24 RCC register map, base 0x4002 3800 (table 1 "register boundary addresses")
@@ -13,22 +15,13 @@ inline constexpr std::uintptr_t kRccCfgr = kRcc + 0x08;     // 7.3.3
 inline constexpr std::uintptr_t kRccAhb1enr = kRcc + 0x30;  // 7.3.10
 inline constexpr std::uintptr_t kRccApb1enr = kRcc + 0x40;  // 7.3.13
 inline constexpr std::uintptr_t kRccCsr = kRcc + 0x74;      // 7.3.21
-inline constexpr std::uint32_t kCrHseOn = 1u << 16;
-inline constexpr std::uint32_t kCrHseRdy = 1u << 17;
-inline constexpr std::uint32_t kCrPllOn = 1u << 24;
-inline constexpr std::uint32_t kCrPllRdy = 1u << 25;
 inline constexpr std::uint32_t kPllcfgrSrcHse = 1u << 22;
-inline constexpr std::uint32_t kCfgrSwPll = 2u << 0;
-inline constexpr std::uint32_t kCfgrSwsMask = 3u << 2;
-inline constexpr std::uint32_t kCfgrSwsPll = 2u << 2;
 inline constexpr std::uint32_t kCfgrPpre1Div4 = 5u << 10;
 inline constexpr std::uint32_t kCfgrPpre2Div2 = 4u << 13;
 inline constexpr std::uint32_t kAhb1enrGpioB = 1u << 1;
 inline constexpr std::uint32_t kApb1enrTim2 = 1u << 0;
 inline constexpr std::uint32_t kApb1enrCan1 = 1u << 25;
 inline constexpr std::uint32_t kApb1enrPwr = 1u << 28;
-inline constexpr std::uint32_t kCsrRmvf = 1u << 24;
-inline constexpr std::uint32_t kCsrIwdgRstf = 1u << 29;
 
 // 5.4.1 PWR power control register: VOS scale 1 is required above 144 MHz.
 inline constexpr std::uintptr_t kPwrCr = 0x40007000;
@@ -49,13 +42,8 @@ inline constexpr std::uintptr_t kGpioPupdr = 0x0C;   // 8.4.4
 inline constexpr std::uintptr_t kGpioBsrr = 0x18;    // 8.4.7
 inline constexpr std::uintptr_t kGpioAfrh = 0x24;    // 8.4.10
 
-// 32.9 bxCAN: CAN1 base 0x4000 6400
-inline constexpr std::uintptr_t kCan1 = 0x40006400;
-
-// 12.2 table 61 (vector table for STM32F405xx/07xx and STM32F415xx/17xx): IRQ positions
-inline constexpr unsigned kIrqCan1Rx0 = 20;
-inline constexpr unsigned kIrqCan1Sce = 22;
-inline constexpr unsigned kIrqTim2 = 28;
+// 12.2 table 61 (vector table for STM32F405xx/07xx and STM32F415xx/17xx): interrupt count; the
+// positions used are those of the F1 as well (stm32-common/vector_table.hpp).
 inline constexpr unsigned kIrqCount = 82;
 
 // Clock tree (7.2): HSE 8 MHz crystal, PLL M = 8 -> 1 MHz VCO input, N = 336 -> 336 MHz VCO,
@@ -72,5 +60,10 @@ inline constexpr std::uint32_t kTim2Hz = 2 * kApb1Hz;
 static_assert(kSysclkHz == 168000000u, "SYSCLK must be 168 MHz");
 static_assert(kHseHz / kPllM * kPllN / kPllQ == 48000000u, "PLL48CK must be 48 MHz");
 static_assert(kApb1Hz == 42000000u, "APB1 must be 42 MHz");
+
+// CAN1 at 500 kbit/s from APB1 (stm32-common/bxcan_timing.hpp); a clock tree that cannot give
+// it exactly fails here.
+inline constexpr bxcan::BitTiming kCan500k = bxcan::compute_bit_timing(kApb1Hz, 500000);
+static_assert(kCan500k.valid && kCan500k.brp == 6 && kCan500k.quanta() == 14, "42 MHz / (6 x 14 tq) = 500 kbit/s");
 
 }  // namespace fopid::board::f407
