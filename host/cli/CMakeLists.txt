@@ -3,7 +3,7 @@ add_library(fopid_cli_support STATIC atomic_file.cpp run_app.cpp output_format.c
 fopid_warnings(fopid_cli_support)
 target_link_libraries(fopid_cli_support PUBLIC fopid_design CLI11::CLI11 fmt::fmt)
 
-add_executable(fopid-tune main.cpp cmd_evaluate.cpp cmd_emit.cpp cmd_simulate.cpp discrete_options.cpp gains_arg.cpp)
+add_executable(fopid-tune main.cpp cmd_evaluate.cpp cmd_emit.cpp cmd_simulate.cpp discrete_options.cpp gains_arg.cpp approx_args.cpp)
 fopid_warnings(fopid-tune)
 target_link_libraries(fopid-tune PRIVATE fopid_cli_support fopid_design fopid_realize)
 target_compile_definitions(fopid-tune PRIVATE FOPID_VERSION="${PROJECT_VERSION}")

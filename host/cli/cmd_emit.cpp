@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "host/cli/approx_args.hpp"
 #include "host/cli/atomic_file.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/discrete_options.hpp"
@@ -184,15 +185,7 @@ void run(const EmitArgs& a) {
   if (a.out.empty()) throw UsageError("--out DIR is required");
   const realize::DiscreteOptions dopt = to_discrete_options(a.discrete);
   design::EvalOptions eo;
-  eo.approx.method = design::Approx::oustaloup;
-  if (a.order < design::kMinOrder || a.order > design::kMaxOrder) {
-    throw UsageError(fmt::format("--order {} is outside [{}, {}]", a.order, design::kMinOrder, design::kMaxOrder));
-  }
-  eo.approx.order = a.order;
-  const auto band = parse_number_list(a.band, "--band");
-  if (band.size() != 2 || !(band[0] > 0.0) || !(band[1] > band[0])) throw UsageError("--band needs 0 < WB < WH");
-  eo.approx.wb_rad_s = band[0];
-  eo.approx.wh_rad_s = band[1];
+  eo.approx = oustaloup_from_args(a.order, a.band);
   eo.loop = design::loop_from_string(a.loop);
   design::validate(eo.approx);
   const design::AvrPlantParams plant = a.plant_file.empty() ? design::AvrPlantParams{} : design::load_plant(a.plant_file);
@@ -220,7 +213,7 @@ void run(const EmitArgs& a) {
                  {"orders", {{"lambda", c.gains.lambda}, {"mu", c.gains.mu}}},
                  {"approximation", "oustaloup"},
                  {"oustaloup_order", a.order},
-                 {"band_rad_s", {band[0], band[1]}},
+                 {"band_rad_s", {eo.approx.wb_rad_s, eo.approx.wh_rad_s}},
                  {"convention", design::describe(eo.approx)},
                  {"method", realize::to_string(dopt.method)},
                  {"prewarp_rad_s", dopt.prewarp_rad_s},

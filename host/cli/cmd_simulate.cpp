@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "host/cli/approx_args.hpp"
 #include "host/cli/atomic_file.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/discrete_options.hpp"
@@ -57,15 +58,7 @@ void run(const SimulateArgs& a) {
   if (a.gains.empty()) throw UsageError("--gains is required");
   const design::FopidGains g = gains_from(parse_number_list(a.gains, "--gains"), kind, "--gains");
   design::EvalOptions eo;
-  eo.approx.method = design::Approx::oustaloup;
-  if (a.order < design::kMinOrder || a.order > design::kMaxOrder) {
-    throw UsageError(fmt::format("--order {} is outside [{}, {}]", a.order, design::kMinOrder, design::kMaxOrder));
-  }
-  eo.approx.order = a.order;
-  const auto band = parse_number_list(a.band, "--band");
-  if (band.size() != 2 || !(band[0] > 0.0) || !(band[1] > band[0])) throw UsageError("--band needs WB,WH with 0 < WB < WH");
-  eo.approx.wb_rad_s = band[0];
-  eo.approx.wh_rad_s = band[1];
+  eo.approx = oustaloup_from_args(a.order, a.band);
   eo.stability = false;
   realize::DiscreteOptions d = to_discrete_options(a.discrete);
   d.accuracy = false;
