@@ -91,3 +91,38 @@ foreach(board mps2-an386 mps2-an385)
     add_dependencies(${_t} firmware-${board} fopid-pil-designs-headers)
   endforeach()
 endforeach()
+
+# PIL replay of a SIL golden scenario (test_pil_sil_replay.cpp). The golden is recorded at test
+# time by the fixture (fopid-ctrl with the PIL image's table against the plant over vcan, lockstep),
+# so it always follows the current DBC, codec and application; nothing binary is committed.
+if(TARGET fopid-hil-run AND TARGET fopid-ctrl AND TARGET fopid-hil-plant)
+  set(_golden "${CMAKE_BINARY_DIR}/test-results/pil/sil-golden")
+  add_test(NAME pil_sil_golden_record
+    COMMAND fopid-hil-run --no-plot --out "${_golden}" --coeffs-dir "${FOPID_PIL_DESIGNS_DIR}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/pil_golden_f32.json" "${CMAKE_CURRENT_SOURCE_DIR}/pil_golden_q31.json")
+  set_tests_properties(pil_sil_golden_record PROPERTIES LABELS pil TIMEOUT 900 FIXTURES_SETUP pil_sil_golden)
+  foreach(spec "mps2-an386:f32:FLOAT32" "mps2-an385:q31:Q31")
+    string(REPLACE ":" ";" spec "${spec}")
+    list(GET spec 0 board)
+    list(GET spec 1 r)
+    list(GET spec 2 numeric)
+    if(numeric STREQUAL "Q31" AND NOT EXISTS "${FOPID_SOURCE_ROOT}/firmware/app/q31_law.hpp")
+      continue()
+    endif()
+    set(_t test_pil_sil_replay_${board})
+    add_executable(${_t} test_pil_sil_replay.cpp)
+    fopid_warnings(${_t})
+    target_link_libraries(${_t} PRIVATE GTest::gtest_main fopid_common fopid_fw_app nlohmann_json::nlohmann_json)
+    target_compile_definitions(${_t} PRIVATE
+      FOPID_SOURCE_DIR="${FOPID_SOURCE_ROOT}" FOPID_QEMU_ARM="${FOPID_QEMU_ARM}"
+      FOPID_FIRMWARE_IMAGES_DIR="${_images}" FOPID_PIL_BOARD="${board}" FOPID_PIL_IMAGE="${board}-pil-b1_n5_${r}"
+      FOPID_SIL_GOLDEN_DIR="${_golden}" FOPID_SIL_GOLDEN_NAME="pil_golden_${r}"
+      "FOPID_FW_DESIGNS_HEADER=\"${FOPID_PIL_DESIGNS_DIR}/pil_b1_n5_${r}.h\"" "FOPID_FW_DESIGNS_NAME=pil_b1_n5_${r}"
+      "FOPID_FW_NUMERIC_${numeric}=1")
+    # Same IEEE-754 operation sequence as the target (toolchains/cpu/cortex-m4f.cmake).
+    target_compile_options(${_t} PRIVATE -ffp-contract=off)
+    add_dependencies(${_t} firmware-${board} fopid-pil-designs-headers fopid-hil-run fopid-hil-plant fopid-ctrl)
+    gtest_discover_tests(${_t} TEST_PREFIX "${board}." PROPERTIES LABELS pil FIXTURES_REQUIRED pil_sil_golden
+      DISCOVERY_TIMEOUT 60)
+  endforeach()
+endif()

@@ -6,7 +6,8 @@
 // operator, integer part of each exponent split off), band [1e-2, 1e2] rad/s, derivative roll-off
 // at 1000 rad/s, Ts = 1 ms. Scaling for Q31: error full scale 2 pu, command full scale 16 pu,
 // command limits +-10 pu (the application's field limits).
-//   fopid-pil-designs <output dir>   writes pil_b1_n{2,5}_{f32,q31}.h
+//   fopid-pil-designs <output dir>   writes pil_b1_n{2,5}_{f32,q31}.h and the same tables as
+//   .json (the coefficient files fopid-ctrl loads: the SIL golden runs of the PIL replay test)
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -77,6 +78,7 @@ int main(int argc, char** argv) {
         opt.realization = r;
         opt.tool_version = "pil-designs";
         write_atomic(dir / (name + ".h"), realize::header_text(opt, {item}));
+        write_atomic(dir / (name + ".json"), realize::json_document(opt, {item}).dump(2) + "\n");
       }
     }
   } catch (const std::exception& e) {

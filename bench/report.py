@@ -1,0 +1,162 @@
+#!/usr/bin/env python3
+"""Assembles the outputs of scripts/bench.sh into bench/results.json and bench/results.md, and
+replaces the table between the bench markers of README.md with results.md's table.
+
+Inputs (in --work): <bench>.json from Google Benchmark (--benchmark_out_format=json),
+pil_counts.json (fopid-bench-pil-counts), realtime/<scenario>/metrics.json (fopid-hil-run),
+tune_wall.txt ("threads t0 t1" per line), tune_same.txt, loadavg_{start,end}.txt.
+Every file is written to a temporary name first and then renamed.
+"""
+import argparse
+import datetime
+import json
+import os
+import platform
+import subprocess
+import sys
+
+HOST_BENCHES = ["bench_evaluate", "bench_optim", "bench_runtime", "bench_control_app"]
+BEGIN, END = "<!-- bench:begin (scripts/bench.sh writes this table) -->", "<!-- bench:end -->"
+
+
+def load(path):
+    with open(path, encoding="utf-8") as f:
+        return json.load(f)
+
+
+def write_atomic(path, text):
+    tmp = f"{path}.tmp{os.getpid()}"
+    with open(tmp, "w", encoding="utf-8") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def google_benchmarks(work, name):
+    doc = load(os.path.join(work, f"{name}.json"))
+    rows = []
+    for b in doc.get("benchmarks", []):
+        if b.get("run_type") == "aggregate":
+            continue
+        row = {k: b[k] for k in ("name", "real_time", "cpu_time", "time_unit", "iterations") if k in b}
+        skip = {"name", "run_name", "run_type", "repetitions", "repetition_index", "threads", "iterations",
+                "real_time", "cpu_time", "time_unit", "family_index", "per_family_instance_index", "error_occurred",
+                "error_message"}
+        counters = {k: v for k, v in b.items() if k not in skip and isinstance(v, (int, float))}
+        if counters:
+            row["counters"] = counters
+        if b.get("error_occurred"):
+            row["error"] = b.get("error_message", "error")
+        rows.append(row)
+    return {"context": {k: doc.get("context", {}).get(k) for k in ("date", "num_cpus", "mhz_per_cpu", "load_avg")},
+            "benchmarks": rows}
+
+
+def fmt_time(value, unit):
+    return f"{value:.4g} {unit.replace('us', 'µs')}"
+
+
+def first_line(path):
+    try:
+        with open(path, encoding="utf-8") as f:
+            return f.read().strip()
+    except OSError:
+        return None
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--work", required=True)
+    ap.add_argument("--root", required=True)
+    a = ap.parse_args()
+    work, root = a.work, a.root
+
+    res = {
+        "generated_utc": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
+        "machine": {"cpus": os.cpu_count(), "system": platform.platform(),
+                    "load_average_start": first_line(os.path.join(work, "loadavg_start.txt")),
+                    "load_average_end": first_line(os.path.join(work, "loadavg_end.txt"))},
+    }
+    try:
+        res["git_commit"] = subprocess.run(["git", "-C", root, "rev-parse", "HEAD"], capture_output=True, text=True,
+                                           check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        res["git_commit"] = None
+    res["host_benchmarks"] = {n: google_benchmarks(work, n) for n in HOST_BENCHES}
+    res["qemu_instruction_counts"] = {
+        "convention": "instructions per step under qemu-system-arm -icount shift=0, SysTick at 25 MHz = 40 "
+                      "instructions per tick (each figure +-40); min/median/max over the 4 s closed-loop PIL "
+                      "scenario (4005 steps)",
+        "images": load(os.path.join(work, "pil_counts.json")),
+    }
+    sil = google_benchmarks(work, "bench_sil_lockstep")
+    res["sil_lockstep"] = sil
+    rt_path = os.path.join(work, "realtime", "realtime_b1_3s", "metrics.json")
+    res["sil_realtime"] = load(rt_path).get("realtime") if os.path.exists(rt_path) else None
+    tune = []
+    with open(os.path.join(work, "tune_wall.txt"), encoding="utf-8") as f:
+        for line in f:
+            threads, t0, t1 = line.split()
+            tune.append({"threads": int(threads), "wall_s": float(t1) - float(t0)})
+    res["tune_paper_size"] = {"population": 200, "generations": 150, "runs": tune,
+                              "pareto_csv_identical_across_threads": first_line(os.path.join(work, "tune_same.txt")) == "same"}
+
+    # ---- markdown ------------------------------------------------------------------------------
+    md = ["| what | measured |", "|------|----------|"]
+    for n in HOST_BENCHES:
+        for b in res["host_benchmarks"][n]["benchmarks"]:
+            extra = ""
+            c = b.get("counters", {})
+            if "sections" in c:
+                extra = f" ({c['sections']:.0f} sections, {c.get('macs_per_step', 0):.0f} MACs)"
+            if "error" in b:
+                md.append(f"| `{n}` {b['name']} | error: {b['error']} |")
+            else:
+                md.append(f"| `{n}` {b['name']}{extra} | {fmt_time(b['cpu_time'], b['time_unit'])} CPU"
+                          f"{'' if abs(b['real_time'] - b['cpu_time']) < 0.05 * b['real_time'] else ', ' + fmt_time(b['real_time'], b['time_unit']) + ' wall'} |")
+    for im in res["qemu_instruction_counts"]["images"]:
+        for part, label in (("controller", "controller step"), ("app", "application step")):
+            if part in im:
+                p = im[part]
+                md.append(f"| QEMU {im['core']} {im['realization']} N = {im['order']}, {label} (instructions, ±40) | "
+                          f"{p['min']} / {p['median']} / {p['max']} (min / median / max) |")
+    for b in sil["benchmarks"]:
+        c = b.get("counters", {})
+        if "error" in b:
+            md.append(f"| SIL 10 s lockstep incl. sandbox boot (`bench_sil_lockstep`) | error: {b['error']} |")
+        else:
+            md.append(f"| SIL 10 s lockstep incl. sandbox boot, wall (`bench_sil_lockstep`) | {b['real_time']:.2f} s "
+                      f"(boot to vcan {c.get('boot_to_vcan_s', float('nan')):.2f} s, scenario {c.get('scenario_s', float('nan')):.2f} s) |")
+    rt = res["sil_realtime"]
+    if rt:
+        md.append(f"| SIL real time 1 kHz, plant wake-up lateness p50 / p99 / max | {rt['plant_wakeup_late_p50_us']:.0f} / "
+                  f"{rt['plant_wakeup_late_p99_us']:.0f} / {rt['plant_wakeup_late_max_us']:.0f} µs, "
+                  f"{rt.get('missed_deadlines', 0)} missed deadlines |")
+    else:
+        md.append("| SIL real time 1 kHz, plant wake-up lateness | no metrics.json (run failed) |")
+    for t in tune:
+        md.append(f"| paper-size tune (200 × 150, `fopid-tune tune`), {t['threads']} thread(s), wall | {t['wall_s']:.2f} s |")
+    md.append(f"| tune: pareto.csv identical for 1 and 2 threads | "
+              f"{'yes' if res['tune_paper_size']['pareto_csv_identical_across_threads'] else 'NO'} |")
+    m = res["machine"]
+    header = (f"Measured by `scripts/bench.sh` at {res['generated_utc']} on {m['cpus']} CPUs, load average "
+              f"{m['load_average_start']} (start) / {m['load_average_end']} (end), commit "
+              f"{(res['git_commit'] or 'unknown')[:10]}. Google Benchmark CPU time unless marked wall.")
+    table = header + "\n\n" + "\n".join(md) + "\n"
+
+    bench_dir = os.path.join(root, "bench")
+    write_atomic(os.path.join(bench_dir, "results.json"), json.dumps(res, indent=2) + "\n")
+    write_atomic(os.path.join(bench_dir, "results.md"), "# Benchmark results\n\n" + table)
+    readme = os.path.join(root, "README.md")
+    with open(readme, encoding="utf-8") as f:
+        text = f.read()
+    if BEGIN in text and END in text:
+        pre, rest = text.split(BEGIN, 1)
+        _, post = rest.split(END, 1)
+        write_atomic(readme, pre + BEGIN + "\n" + table + END + post)
+    else:
+        print("bench/report.py: README.md has no bench markers; table not included", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
