@@ -48,7 +48,7 @@ echo "== SIL lockstep, 10 s scenario incl. sandbox boot" >&2
 echo "== SIL real time, 3 s" >&2
 "$bin/fopid_test_emit_coeffs" "$work/coeffs" >&2
 "$bin/fopid-hil-run" --no-plot --out "$work/realtime" --coeffs-dir "$work/coeffs" \
-  "$root/bench/scenarios/realtime_b1_3s.json" >&2 || true  # the report reads metrics.json
+  --timeout 300 "$root/bench/scenarios/realtime_b1_3s.json" >&2 || true  # the report reads metrics.json
 
 echo "== paper-size tune (200 x 150), wall" >&2
 : >"$work/tune_wall.txt"

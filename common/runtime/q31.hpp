@@ -46,13 +46,20 @@ constexpr std::int64_t shr_round_bounded(std::int64_t x, int s) {
 // The same value again for s in [1, 31] under the same bound, written on 32-bit halves: a 64-bit
 // shift by a run-time count is a branchy sequence or a library call on a 32-bit core, a shift
 // known to be below 32 is four instructions.
-constexpr std::int64_t shr_round_short(std::int64_t x, int s) {
+constexpr std::int64_t shr_round_halves(std::int64_t x, int s) {
   const std::int64_t t = x + static_cast<std::int64_t>(std::uint32_t{1} << (s - 1));
   const auto lo = static_cast<std::uint32_t>(t);
   const auto hi = static_cast<std::int32_t>(t >> 32);
   const std::uint32_t rlo = (lo >> s) | (static_cast<std::uint32_t>(hi) << (32 - s));
   const std::int32_t rhi = hi >> s;
   return static_cast<std::int64_t>((static_cast<std::uint64_t>(static_cast<std::uint32_t>(rhi)) << 32) | rlo);
+}
+
+// shr_round for s in [1, 31] and |x| + 2^(s-1) < 2^63, in the cheaper form for the core: one
+// 64-bit shift where words are 64 bits, the 32-bit halves elsewhere (same value either way).
+constexpr std::int64_t shr_round_short(std::int64_t x, int s) {
+  if (sizeof(void*) >= 8) return (x + static_cast<std::int64_t>(std::uint32_t{1} << (s - 1))) >> s;
+  return shr_round_halves(x, s);
 }
 
 constexpr std::int32_t sat32(std::int64_t x) {

@@ -51,6 +51,7 @@ TEST(Q31, ShrRoundBoundedMatchesExactDefinitionInItsRange) {
     ASSERT_EQ(q31::shr_round_bounded(sx, s), ref_shr_round(sx, s)) << sx << " >> " << s;
     if (s < 32) {
       ASSERT_EQ(q31::shr_round_short(sx, s), ref_shr_round(sx, s)) << sx << " >> " << s;
+      ASSERT_EQ(q31::shr_round_halves(sx, s), ref_shr_round(sx, s)) << sx << " >> " << s;
     }
   }
   EXPECT_EQ(q31::shr_round_bounded(-(std::int64_t{1} << 62), 31), -(std::int64_t{1} << 31));
