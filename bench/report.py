@@ -15,7 +15,7 @@ import platform
 import subprocess
 import sys
 
-HOST_BENCHES = ["bench_evaluate", "bench_optim", "bench_runtime", "bench_control_app"]
+HOST_BENCHES = ["bench_evaluate", "bench_evaluate_discrete", "bench_optim", "bench_runtime", "bench_control_app"]
 BEGIN, END = "<!-- bench:begin (scripts/bench.sh writes this table) -->", "<!-- bench:end -->"
 
 
@@ -32,7 +32,10 @@ def write_atomic(path, text):
 
 
 def google_benchmarks(work, name):
-    doc = load(os.path.join(work, f"{name}.json"))
+    path = os.path.join(work, f"{name}.json")
+    if not os.path.exists(path):
+        return {"context": {}, "benchmarks": [{"name": name, "error": "not run"}]}
+    doc = load(path)
     rows = []
     for b in doc.get("benchmarks", []):
         if b.get("run_type") == "aggregate":
@@ -109,7 +112,7 @@ def main():
             if "sections" in c:
                 extra = f" ({c['sections']:.0f} sections, {c.get('macs_per_step', 0):.0f} MACs)"
             if "error" in b:
-                md.append(f"| `{n}` {b['name']} | error: {b['error']} |")
+                md.append(f"| `{n}` {b['name']} | {b['error']} |")
             else:
                 md.append(f"| `{n}` {b['name']}{extra} | {fmt_time(b['cpu_time'], b['time_unit'])} CPU"
                           f"{'' if abs(b['real_time'] - b['cpu_time']) < 0.05 * b['real_time'] else ', ' + fmt_time(b['real_time'], b['time_unit']) + ' wall'} |")

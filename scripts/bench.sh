@@ -6,7 +6,8 @@
 # Environment: FOPID_BUILD_DIR (default build/release), FOPID_BENCH_MIN_TIME (Google Benchmark
 # --benchmark_min_time per benchmark, default 0.5, in seconds).
 # What runs:
-#   host Google Benchmarks  bench_evaluate (evaluation per candidate), bench_optim (NSGA-II
+#   host Google Benchmarks  bench_evaluate and bench_evaluate_discrete (evaluation per
+#                           candidate, ideal and as deployed), bench_optim (NSGA-II
 #                           generation, paper-size tune in process), bench_runtime (controller
 #                           step, float32/Q31, N = 2/5), bench_control_app (application step)
 #   QEMU                    fopid-bench-pil-counts: instructions per step, min/median/max, N = 2
@@ -27,14 +28,14 @@ if [[ ! -f "$build/CMakeCache.txt" ]]; then
 fi
 mkdir -p "$work"
 jobs=$(nproc)
-cmake --build "$build" -j"$jobs" --target bench_evaluate bench_optim bench_runtime bench_control_app \
+cmake --build "$build" -j"$jobs" --target bench_evaluate bench_evaluate_discrete bench_optim bench_runtime bench_control_app \
   bench_sil_lockstep fopid-bench-pil-counts fopid-tune fopid-hil-run fopid-hil-plant fopid-ctrl \
   fopid_test_emit_coeffs >"$work/build.log" 2>&1 || { cat "$work/build.log" >&2; exit 1; }
 
 echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
 cut -d' ' -f1-3 /proc/loadavg >"$work/loadavg_start.txt"
 
-for b in bench_evaluate bench_optim bench_runtime bench_control_app; do
+for b in bench_evaluate bench_evaluate_discrete bench_optim bench_runtime bench_control_app; do
   echo "== $b" >&2
   "$bin/$b" --benchmark_min_time="$min_time" --benchmark_out="$work/$b.json" --benchmark_out_format=json >&2
 done
