@@ -8,13 +8,20 @@
 
 namespace fopid::can::avr {
 
+// Voltage LSB of measurement and set-point: 2^-22 pu (about 0.24 micro-pu), exactly a float32 ulp
+// between 2 and 4 pu, so encode and decode are exact in float32 and the bus adds no quantisation
+// beyond the controller's own number format. A FOPID derivative s^1.8 realised up to 1e3 rad/s has
+// a high-frequency gain near 1e5: one LSB of 1e-4 pu moved the field command by about 10 pu, the
+// loop chattered between its limits (hil/README.md has the measurements).
+inline constexpr float kVoltageLsb_pu = 1.0f / 4194304.0f;  // 2^-22
+
 // AVR_Measurement 0x100, PLANT -> CTRL, every control period.
 inline constexpr SignalSpec kMeasurementSignals[] = {
     {"Meas_CRC", 0, 8, false, 1.0f, 0.0f, 0.0f, 255.0f, ""},
     {"Meas_Counter", 8, 4, false, 1.0f, 0.0f, 0.0f, 15.0f, ""},
-    {"Meas_TerminalVoltage", 16, 16, false, 0.0001f, 0.0f, 0.0f, 3.0f, "pu"},
+    {"Meas_TerminalVoltage", 16, 24, false, kVoltageLsb_pu, 0.0f, 0.0f, 3.0f, "pu"},
 };
-inline constexpr MessageSpec kMeasurement{"AVR_Measurement", 0x100, 4, Node::plant, Node::ctrl,
+inline constexpr MessageSpec kMeasurement{"AVR_Measurement", 0x100, 5, Node::plant, Node::ctrl,
                                           1, 0x1101, kMeasurementSignals, 3};
 
 // AVR_FieldCommand 0x110, CTRL -> EXC, every control period.
@@ -32,9 +39,9 @@ inline constexpr SignalSpec kSetPointSignals[] = {
     {"Sp_CRC", 0, 8, false, 1.0f, 0.0f, 0.0f, 255.0f, ""},
     {"Sp_Counter", 8, 4, false, 1.0f, 0.0f, 0.0f, 15.0f, ""},
     {"Sp_Enable", 12, 1, false, 1.0f, 0.0f, 0.0f, 1.0f, ""},
-    {"Sp_VoltageRef", 16, 16, false, 0.0001f, 0.0f, 0.0f, 3.0f, "pu"},
+    {"Sp_VoltageRef", 16, 24, false, kVoltageLsb_pu, 0.0f, 0.0f, 3.0f, "pu"},
 };
-inline constexpr MessageSpec kSetPoint{"AVR_SetPoint", 0x120, 4, Node::oper, Node::ctrl,
+inline constexpr MessageSpec kSetPoint{"AVR_SetPoint", 0x120, 5, Node::oper, Node::ctrl,
                                        100, 0x1103, kSetPointSignals, 4};
 
 // AVR_DesignSelect 0x130, OPER -> CTRL, on event.

@@ -1,7 +1,7 @@
 #pragma once
 // Generic packing of scaled integer signals into a classic CAN payload (little-endian bit order,
 // DBC "@1"). Physical -> raw rounds to nearest, raw = round((phys - offset) / factor); the
-// quantisation error is at most factor / 2 (for example 50 uV per unit on a 0.0001 pu signal).
+// quantisation error is at most factor / 2 (for example 0.12 micro-pu on the 2^-22 pu voltage signals).
 #include <cstdint>
 
 #include "common/can/frame.hpp"
@@ -68,7 +68,12 @@ constexpr bool physical_set(Frame& f, const SignalSpec& s, float phys) {
     exact = false;
   }
   const float scaled = (v - s.offset) / s.factor;
-  const std::int64_t n = static_cast<std::int64_t>(scaled < 0.0f ? scaled - 0.5f : scaled + 0.5f);
+  // Round half away from zero without adding 0.5f: above 2^23 a float cannot hold x.5, and
+  // scaled + 0.5f would round up a value that is already an integer (a 24-bit signal reaches
+  // 2^23). Truncation and the fraction below are exact for every float.
+  const std::int64_t whole = static_cast<std::int64_t>(scaled);
+  const float frac = scaled - static_cast<float>(whole);
+  const std::int64_t n = whole + (frac >= 0.5f ? 1 : (frac <= -0.5f ? -1 : 0));
   const std::uint64_t mask = (std::uint64_t{1} << s.length) - 1u;
   raw_set(f, s, static_cast<std::uint32_t>(static_cast<std::uint64_t>(n) & mask));
   return exact;

@@ -34,13 +34,16 @@
 
 namespace fopid::fw {
 
-// One selectable design. With DerivativeOn::measurement, 'setpoint_derivative' realises the
-// derivative term alone (Kd s^mu); the application subtracts it, driven by the set-point change
-// since start, from the law's output: C(r - y) - D(r - r0) = C_PI(r - y) - D(y - r0).
+// One selectable design. With DerivativeOn::error, 'law' realises the whole C(s) on the error.
+// With DerivativeOn::measurement, 'law' realises C without its derivative term (P and I, with the
+// design's limits) and 'derivative' the derivative term alone (Kd s^mu, limits that never bind),
+// driven by the measurement's change since RUN was entered: u = C_PI(r - y) - D(y - y0). The
+// set-point never reaches the derivative, so a step has no kick, and no saturated partial sum is
+// ever compensated afterwards (a FOPID kick of ~1e5 pu clipped inside the law cannot be undone).
 template <class Controller>
 struct Design {
   Controller* law = nullptr;
-  Controller* setpoint_derivative = nullptr;
+  Controller* derivative = nullptr;
 };
 
 inline constexpr std::uint8_t kMaxDesigns = 16;  // Ds_DesignIndex range in avr.dbc
@@ -86,7 +89,7 @@ class ControlApp {
     if (cfg_.initial_design >= design_count_) return false;
     for (std::uint8_t i = 0; i < design_count_; ++i) {
       if (designs_[i].law == nullptr) return false;
-      if (cfg_.derivative_on == DerivativeOn::measurement && designs_[i].setpoint_derivative == nullptr) return false;
+      if (cfg_.derivative_on == DerivativeOn::measurement && designs_[i].derivative == nullptr) return false;
     }
     return true;
   }
@@ -204,13 +207,13 @@ class ControlApp {
 
   void start_run() {
     // Bumpless: the ramped set-point starts at the measurement (zero error), the controller at
-    // the present command, the set-point derivative at zero input.
+    // the present command, the measurement derivative at zero input.
     st_.setpoint_pu = clampf(st_.measurement_pu, cfg_.setpoint_min_pu, cfg_.setpoint_max_pu);
-    setpoint_at_start_pu_ = st_.setpoint_pu;
+    measurement_at_start_pu_ = st_.measurement_pu;
     const Design<Controller>& d = active();
     d.law->reset();
     d.law->start(st_.field_cmd_pu, st_.setpoint_pu - st_.measurement_pu);
-    if (d.setpoint_derivative != nullptr) d.setpoint_derivative->reset();
+    if (d.derivative != nullptr) d.derivative->reset();
     st_.state = State::run;
   }
 
@@ -235,8 +238,8 @@ class ControlApp {
       const Design<Controller>& d = active();
       d.law->reset();
       d.law->start(st_.field_cmd_pu, st_.setpoint_pu - st_.measurement_pu);
-      setpoint_at_start_pu_ = st_.setpoint_pu;
-      if (d.setpoint_derivative != nullptr) d.setpoint_derivative->reset();
+      measurement_at_start_pu_ = st_.measurement_pu;
+      if (d.derivative != nullptr) d.derivative->reset();
     }
   }
 
@@ -287,7 +290,7 @@ class ControlApp {
       const Design<Controller>& d = active();
       float u = d.law->step(st_.setpoint_pu - st_.measurement_pu);
       if (cfg_.derivative_on == DerivativeOn::measurement) {
-        u -= d.setpoint_derivative->step(st_.setpoint_pu - setpoint_at_start_pu_);
+        u -= d.derivative->step(st_.measurement_pu - measurement_at_start_pu_);
       }
       if (!detail::finite(u)) {
         enter_fault(fault::non_finite);
@@ -363,7 +366,7 @@ class ControlApp {
   std::uint8_t events_ = 0;
   std::uint16_t periods_without_measurement_ = 0;
   std::uint16_t valid_in_fault_ = 0;
-  float setpoint_at_start_pu_ = 0.0f;
+  float measurement_at_start_pu_ = 0.0f;
   std::uint8_t tx_counter_cmd_ = 0;
   std::uint8_t tx_counter_status_ = 0;
   std::uint8_t tx_counter_status2_ = 0;

@@ -4,7 +4,7 @@
 // e / error_full_scale * 2^31, the command leaves as u_q31 * command_full_scale / 2^31.
 // Conversion: round to nearest, saturating at [-1, 1 - 2^-31] of full scale. In float32 the
 // conversion keeps 24 significant bits: at full scale 1 pu the error is quantised to about
-// 6e-8 pu near full scale and finer below, far under the 0.0001 pu measurement LSB on the bus.
+// 6e-8 pu near full scale and finer below, under the 2^-22 pu (2.4e-7 pu) measurement LSB on the bus.
 #include <cstdint>
 
 namespace fopid::fw {

@@ -3,12 +3,12 @@
 #include <linux/can.h>
 #include <linux/can/raw.h>
 #include <net/if.h>
-#include <poll.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <sys/time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <vector>
@@ -19,7 +19,8 @@ namespace {
 std::string errno_text(int err) { return std::string(std::strerror(err)); }
 }  // namespace
 
-SocketCan::SocketCan(SocketCan&& other) noexcept : fd_(other.fd_), drops_(other.drops_) {
+SocketCan::SocketCan(SocketCan&& other) noexcept
+    : fd_(other.fd_), drops_(other.drops_), rcvtimeo_ms_(other.rcvtimeo_ms_) {
   other.fd_ = -1;
 }
 
@@ -28,6 +29,7 @@ SocketCan& SocketCan::operator=(SocketCan&& other) noexcept {
     if (fd_ >= 0) ::close(fd_);
     fd_ = other.fd_;
     drops_ = other.drops_;
+    rcvtimeo_ms_ = other.rcvtimeo_ms_;
     other.fd_ = -1;
   }
   return *this;
@@ -75,6 +77,7 @@ bool SocketCan::open(const std::string& iface, std::string& error) {
   if (fd_ >= 0) ::close(fd_);
   fd_ = fd;
   drops_ = 0;
+  rcvtimeo_ms_ = -1;
   return true;
 }
 
@@ -118,18 +121,20 @@ bool SocketCan::send(const can::Frame& frame, std::string& error) {
 
 RxResult SocketCan::receive(can::Frame& out, std::int64_t timeout_us, std::string& error,
                             std::uint64_t* rx_time_us) {
-  pollfd pfd{fd_, POLLIN, 0};
-  int timeout_ms = -1;
-  if (timeout_us >= 0) timeout_ms = static_cast<int>((timeout_us + 999) / 1000);
-  for (;;) {
-    const int r = ::poll(&pfd, 1, timeout_ms);
-    if (r == 0) return RxResult::timeout;
-    if (r < 0) {
-      if (errno == EINTR) continue;
-      error = "poll on CAN socket failed: " + errno_text(errno);
+  // One blocking recvmsg with SO_RCVTIMEO instead of poll + recvmsg: every syscall of a UML
+  // guest is a ptrace round trip of the host, and lockstep spends most of its time in them. The
+  // timeout is set only when its millisecond value changes (receive_until's deadline keeps it
+  // nearly constant). Rounded up to whole milliseconds as poll did, at least 1 ms.
+  const std::int64_t timeout_ms = timeout_us < 0 ? 0 : std::max<std::int64_t>(1, (timeout_us + 999) / 1000);
+  if (timeout_ms != rcvtimeo_ms_) {
+    timeval tv{};
+    tv.tv_sec = static_cast<time_t>(timeout_ms / 1000);
+    tv.tv_usec = static_cast<suseconds_t>((timeout_ms % 1000) * 1000);
+    if (::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv) != 0) {
+      error = "SO_RCVTIMEO on CAN socket failed: " + errno_text(errno);
       return RxResult::error;
     }
-    break;
+    rcvtimeo_ms_ = timeout_ms;
   }
   can_frame raw{};
   iovec iov{&raw, sizeof raw};
@@ -139,8 +144,13 @@ RxResult SocketCan::receive(can::Frame& out, std::int64_t timeout_us, std::strin
   msg.msg_iovlen = 1;
   msg.msg_control = control;
   msg.msg_controllen = sizeof control;
-  const ssize_t n = ::recvmsg(fd_, &msg, 0);
+  ssize_t n = -1;
+  do {
+    msg.msg_controllen = sizeof control;
+    n = ::recvmsg(fd_, &msg, 0);
+  } while (n < 0 && errno == EINTR);
   if (n < 0) {
+    if (errno == EAGAIN || errno == EWOULDBLOCK) return RxResult::timeout;
     error = "CAN read failed: " + errno_text(errno);
     return RxResult::error;
   }

@@ -44,6 +44,7 @@ class SocketCan {
  private:
   int fd_ = -1;
   std::uint32_t drops_ = 0;
+  std::int64_t rcvtimeo_ms_ = -1;  // SO_RCVTIMEO now set on the socket (0: block forever), -1 unknown
 };
 
 }  // namespace fopid::hil

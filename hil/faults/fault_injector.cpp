@@ -52,6 +52,15 @@ bool get_number(const nlohmann::json& j, const char* key, double lo, double hi, 
   return true;
 }
 
+std::uint32_t all_ones_raw() {
+  return static_cast<std::uint32_t>((std::uint64_t{1} << can::avr::kMeasurementSignals[2].length) - 1u);
+}
+
+// Largest value_pu that the raw signal holds without wrapping.
+double max_raw_pu() {
+  return static_cast<double>(all_ones_raw()) * static_cast<double>(can::avr::kMeasurementSignals[2].factor);
+}
+
 void set_measurement_raw(can::Frame& f, std::uint32_t raw) {
   can::raw_set(f, can::avr::kMeasurementSignals[2], raw);
 }
@@ -123,7 +132,7 @@ bool parse_fault(const nlohmann::json& j, double ts_s, FaultSpec& out, std::stri
     }
   }
   if (f.type == FaultType::out_of_range) {
-    if (!get_number(j, "value_pu", -100.0, 6.5535, f.value_pu, error, where, false)) return false;
+    if (!get_number(j, "value_pu", -100.0, max_raw_pu(), f.value_pu, error, where, false)) return false;
   }
   if (f.type == FaultType::delay) {
     v = 2.0;
@@ -242,7 +251,7 @@ bool FaultInjector::measurement(std::int64_t k, float v_pu, std::vector<can::Fra
         break;
       case FaultType::nan_value:
         if (active_burst(fs, k)) {
-          set_measurement_raw(f, 0xFFFFu);
+          set_measurement_raw(f, all_ones_raw());
           can::e2e_protect(f, can::avr::kMeasurement, static_cast<std::uint8_t>(can::raw_get(f, can::avr::kMeasurementSignals[1])));
           ++counts_.bad_value;
           touched = true;
@@ -250,8 +259,9 @@ bool FaultInjector::measurement(std::int64_t k, float v_pu, std::vector<can::Fra
         break;
       case FaultType::out_of_range:
         if (active_burst(fs, k)) {
-          const double raw = std::round(fs.value_pu / 0.0001);
-          set_measurement_raw(f, static_cast<std::uint32_t>(static_cast<std::int64_t>(raw) & 0xFFFF));
+          const auto& sig = can::avr::kMeasurementSignals[2];
+          const double raw = std::round(fs.value_pu / static_cast<double>(sig.factor));
+          set_measurement_raw(f, static_cast<std::uint32_t>(static_cast<std::int64_t>(raw)) & all_ones_raw());
           can::e2e_protect(f, can::avr::kMeasurement, static_cast<std::uint8_t>(can::raw_get(f, can::avr::kMeasurementSignals[1])));
           ++counts_.bad_value;
           touched = true;

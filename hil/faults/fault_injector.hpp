@@ -11,10 +11,11 @@
 //   jumped_counter one frame at at_s has its counter advanced by `jump` extra steps (CRC valid);
 //                 the counter sequence continues from the jumped value
 //   wrong_dlc     `frames` frames from at_s are sent with DLC `dlc` (payload kept, CRC of DBC length)
-//   nan_value     `frames` frames from at_s carry the all-ones raw value 0xFFFF: a scaled integer
-//                 cannot hold NaN, so a sensor reports "not a number" this way; it decodes to
-//                 6.5535 pu, outside the DBC range [0, 3] (CRC valid)
-//   out_of_range  `frames` frames from at_s carry `value_pu` (raw, unsaturated; CRC valid)
+//   nan_value     `frames` frames from at_s carry the all-ones raw value (0xFFFFFF for the 24-bit
+//                 voltage): a scaled integer cannot hold NaN, so a sensor reports "not a number"
+//                 this way; it decodes to 4 - 2^-22 pu, outside the DBC range [0, 3] (CRC valid)
+//   out_of_range  `frames` frames from at_s carry `value_pu` (raw, unsaturated; CRC valid; at
+//                 most the all-ones raw value, 4 - 2^-22 pu; negative values wrap as raw bits)
 //   delay         `frames` frames from at_s are held back and sent `delay_frames` periods late,
 //                 just before that period's own frame (out of order, old counters)
 //   flood         in [from_s, to_s), `per_period` frames (default 10: 10x the loop rate) with

@@ -1,6 +1,6 @@
 # The SIL runner: scenario files, the plant process on SocketCAN, outputs, orchestration.
 add_library(fopid_hil_runner STATIC scenario.cpp plant_loop.cpp step_metrics.cpp run_report.cpp step_plot.cpp
-  coeff_json.cpp reference_sim.cpp scenario_batch.cpp)
+  coeff_json.cpp reference_sim.cpp scenario_batch.cpp robustness_study.cpp)
 target_link_libraries(fopid_hil_runner PUBLIC fopid_hil_plant fopid_hil_faults fopid_hil_can fmt::fmt)
 fopid_warnings(fopid_hil_runner)
 
@@ -11,3 +11,7 @@ fopid_warnings(fopid-hil-plant)
 add_executable(fopid-hil-run run_main.cpp)
 target_link_libraries(fopid-hil-run PRIVATE fopid_hil_runner CLI11::CLI11)
 fopid_warnings(fopid-hil-run)
+
+add_executable(fopid-hil-study study_main.cpp)
+target_link_libraries(fopid-hil-study PRIVATE fopid_hil_runner CLI11::CLI11)
+fopid_warnings(fopid-hil-study)

@@ -136,11 +136,15 @@ class Session {
   // Handles received frames until the monotonic deadline, or until `commands` command frames have
   // been handled. A receive timeout only re-checks the deadline: the bus rounds its waits, so a
   // timeout can come back slightly before the deadline.
+  // `first_left_us` (when >= 0) is the wait of the first receive, known by the caller without
+  // reading the clock again: one clock_gettime less per lockstep period (a syscall in UML).
   std::uint64_t receive_until(std::int64_t deadline_ns, std::int64_t k,
-                              std::uint64_t commands = std::numeric_limits<std::uint64_t>::max()) {
+                              std::uint64_t commands = std::numeric_limits<std::uint64_t>::max(),
+                              std::int64_t first_left_us = -1) {
     std::uint64_t got = 0;
     while (got < commands) {
-      const std::int64_t left_us = (deadline_ns - mono_ns()) / 1000;
+      const std::int64_t left_us = first_left_us >= 0 ? first_left_us : (deadline_ns - mono_ns()) / 1000;
+      first_left_us = -1;
       if (left_us <= 0) break;
       can::Frame f;
       std::string err;
@@ -155,7 +159,7 @@ class Session {
   }
 
   std::uint64_t await_commands(std::uint64_t commands, std::int64_t timeout_us, std::int64_t k) {
-    return receive_until(mono_ns() + timeout_us * 1000, k, commands);
+    return receive_until(mono_ns() + timeout_us * 1000, k, commands, timeout_us);
   }
 
   void listen_for(std::int64_t wait_us, std::int64_t k) { receive_until(mono_ns() + wait_us * 1000, k); }

@@ -42,6 +42,7 @@ bool reference_simulation(const Scenario& s, const CoeffFile& coeffs, std::vecto
   }
   float rate = 0.5f;  // fopid-ctrl's default --setpoint-rate
   std::size_t design = 0;
+  bool on_measurement = false;
   bool have_min = false, have_max = false;
   float fmin = 0.0f, fmax = 0.0f;
   for (std::size_t i = 0; i < s.controller_args.size(); ++i) {
@@ -57,9 +58,13 @@ bool reference_simulation(const Scenario& s, const CoeffFile& coeffs, std::vecto
       have_max = true;
     } else if (a == "--design" && has_value) {
       design = static_cast<std::size_t>(std::strtoul(s.controller_args[++i].c_str(), nullptr, 10));
-    } else if (a == "--derivative" && has_value && s.controller_args[i + 1] != "error") {
-      error = "the reference simulation supports --derivative error only";
-      return false;
+    } else if (a == "--derivative" && has_value) {
+      const std::string& where = s.controller_args[++i];
+      if (where != "error" && where != "measurement") {
+        error = "--derivative must be error or measurement, got '" + where + "'";
+        return false;
+      }
+      on_measurement = where == "measurement";
     } else if (a == "--enable" || a == "--quiet") {
       // no effect on a run that starts enabled from rest
     } else if (a.rfind("--", 0) == 0 && has_value && s.controller_args[i + 1].rfind("--", 0) != 0) {
@@ -80,8 +85,28 @@ bool reference_simulation(const Scenario& s, const CoeffFile& coeffs, std::vecto
 
   AvrPlantSim plant(s.plant, s.loop_gain_multiplier, s.ts_s / s.substeps, s.field_limits);
   MeasurementNoise noise(s.noise_std_pu, s.noise_seed);
-  runtime::Controller<runtime::Float32> law(d);
+  // Derivative on the measurement as fopid-ctrl builds it: the law without its derivative branch,
+  // and the derivative branch alone (limits that never bind) on the measurement's change.
+  runtime::Design<runtime::Float32> pi_only = d, d_only{};
+  pi_only.n_branches = 0;
+  d_only.n_branches = 1;
+  d_only.out_min = -1e30f;
+  d_only.out_max = 1e30f;
+  d_only.branches[0].kind = runtime::BranchKind::proportional;  // zero gain unless a derivative exists
+  d_only.branches[0].gain = 0.0f;
+  for (std::size_t b = 0; b < d.n_branches; ++b) {
+    if (d.branches[b].kind == runtime::BranchKind::derivative) {
+      d_only.branches[0] = d.branches[b];
+    } else {
+      pi_only.branches[pi_only.n_branches++] = d.branches[b];
+    }
+  }
+  for (std::size_t b = pi_only.n_branches; b < runtime::kMaxBranches; ++b) pi_only.branches[b] = {};
+  runtime::Controller<runtime::Float32> law(on_measurement ? pi_only : d);
+  runtime::Controller<runtime::Float32> deriv(d_only);
   law.start(0.0f, 0.0f);  // RUN entered from rest: command 0, set-point = measurement = 0
+  float meas_at_start = 0.0f;
+  bool first = true;
   float sp = 0.0f;
   double cmd = 0.0, prev_cmd = 0.0;
   out.clear();
@@ -93,10 +118,14 @@ bool reference_simulation(const Scenario& s, const CoeffFile& coeffs, std::vecto
     const double t = static_cast<double>(k) * s.ts_s;
     const double measured = plant.sensor_output_pu() + noise.next_pu();
     const float meas_q = quantise_measurement(measured);
-    const float target = quantise_measurement(s.setpoint.at(t));  // same 0.0001 pu scaling on the wire
+    const float target = quantise_measurement(s.setpoint.at(t));  // same 2^-22 pu scaling on the wire
     const float max_step = rate * ts;
     sp += std::clamp(target - sp, -max_step, max_step);
-    const float u = std::clamp(law.step(sp - meas_q), lo, hi);
+    if (first) meas_at_start = meas_q;  // the app enters RUN on the first measurement
+    first = false;
+    float u_law = law.step(sp - meas_q);
+    if (on_measurement) u_law -= deriv.step(meas_q - meas_at_start);
+    const float u = std::clamp(u_law, lo, hi);
     cmd = quantise_command(u);
     const double applied = s.delay_samples == 0 ? cmd : prev_cmd;
     prev_cmd = cmd;

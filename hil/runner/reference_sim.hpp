@@ -1,12 +1,12 @@
 #pragma once
 // In-process reference of a fault-free lockstep scenario: the same plant simulator, the common
 // runtime controller on the same float32 coefficients, the DBC's quantisation of measurement
-// (0.0001 pu) and field command (0.001 pu, signed) through the common codec, the controller
+// (2^-22 pu) and field command (0.001 pu, signed) through the common codec, the controller
 // application's set-point rate limiter, command clamp and bumpless start, and the same command
 // delay. No CAN, no processes: what an over-vcan run must reproduce.
 //
 // Supported controller options (read from the scenario's controller args, as fopid-ctrl reads
-// them): --setpoint-rate, --field-min, --field-max, --design. The derivative acts on the error.
+// them): --setpoint-rate, --field-min, --field-max, --design, --derivative error|measurement.
 #include <string>
 #include <vector>
 

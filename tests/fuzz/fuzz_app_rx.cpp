@@ -198,8 +198,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case 0: {
         const std::uint16_t raw = in.u16();
         f = can::avr::encode(can::avr::Measurement{}, 0);
-        f.data[2] = static_cast<std::uint8_t>(raw & 0xFFu);
-        f.data[3] = static_cast<std::uint8_t>(raw >> 8);
+        f.data[2] = in.u8();  // 24-bit voltage: the fuzzer's u16 is the upper part (the range matters)
+        f.data[3] = static_cast<std::uint8_t>(raw & 0xFFu);
+        f.data[4] = static_cast<std::uint8_t>(raw >> 8);
         const std::uint8_t ctr = counter(in.u8(), next_meas);
         if (fix) can::e2e_protect(f, can::avr::kMeasurement, ctr);
         hal.push(f);
@@ -210,8 +211,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const std::uint8_t b = in.u8();
         f = can::avr::encode(can::avr::SetPoint{}, 0);
         f.data[1] = static_cast<std::uint8_t>(b & 0xF0u);
-        f.data[2] = static_cast<std::uint8_t>(raw & 0xFFu);
-        f.data[3] = static_cast<std::uint8_t>(raw >> 8);
+        f.data[2] = 0;
+        f.data[3] = static_cast<std::uint8_t>(raw & 0xFFu);
+        f.data[4] = static_cast<std::uint8_t>(raw >> 8);
         if (fix) can::e2e_protect(f, can::avr::kSetPoint, counter(b, next_sp));
         hal.push(f);
       } break;

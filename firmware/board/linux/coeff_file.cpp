@@ -215,7 +215,25 @@ rt::Design<R> derivative_only_impl(const rt::Design<R>& d, typename R::signal_ty
   }
   return out;
 }
+
+template <class R>
+rt::Design<R> without_derivative_impl(const rt::Design<R>& d) {
+  rt::Design<R> out = d;
+  out.n_branches = 0;
+  for (std::size_t b = 0; b < d.n_branches; ++b) {
+    if (d.branches[b].kind != rt::BranchKind::derivative) out.branches[out.n_branches++] = d.branches[b];
+  }
+  for (std::size_t b = out.n_branches; b < rt::kMaxBranches; ++b) out.branches[b] = {};
+  return out;
+}
 }  // namespace
+
+runtime::Design<runtime::Float32> without_derivative(const runtime::Design<runtime::Float32>& d) {
+  return without_derivative_impl(d);
+}
+runtime::Design<runtime::Q31> without_derivative(const runtime::Design<runtime::Q31>& d) {
+  return without_derivative_impl(d);
+}
 
 runtime::Design<runtime::Float32> derivative_only(const runtime::Design<runtime::Float32>& d) {
   return derivative_only_impl<rt::Float32>(d, -1e30f, 1e30f, 0.0f);

@@ -43,4 +43,9 @@ CoeffFile parse_coeff_json(const std::string& text, const std::string& origin);
 runtime::Design<runtime::Float32> derivative_only(const runtime::Design<runtime::Float32>& d);
 runtime::Design<runtime::Q31> derivative_only(const runtime::Design<runtime::Q31>& d);
 
+// The design without its derivative branch (P and I, same limits): the law of derivative on the
+// measurement, whose derivative term is derivative_only() driven by the measurement.
+runtime::Design<runtime::Float32> without_derivative(const runtime::Design<runtime::Float32>& d);
+runtime::Design<runtime::Q31> without_derivative(const runtime::Design<runtime::Q31>& d);
+
 }  // namespace fopid::board::linux_can

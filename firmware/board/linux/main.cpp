@@ -68,8 +68,8 @@ struct Options {
 };
 
 constexpr const char* kFooter = R"(Frames (classic CAN, 11-bit identifiers, defined in common/can/avr.dbc):
-  receives 0x100 AVR_Measurement   4 bytes, every period: terminal voltage, 0.0001 pu
-           0x120 AVR_SetPoint      4 bytes, 10 Hz: voltage reference 0.0001 pu, enable bit
+  receives 0x100 AVR_Measurement   5 bytes, every period: terminal voltage, 24 bit, 2^-22 pu
+           0x120 AVR_SetPoint      5 bytes, 10 Hz: voltage reference 24 bit, 2^-22 pu, enable bit
            0x130 AVR_DesignSelect  3 bytes, on event: index of a design in the coefficient file
   sends    0x110 AVR_FieldCommand  4 bytes, every step: field voltage 0.001 pu (signed), state
            0x140 AVR_Status        8 bytes, every 10 steps: state, fault flags, frame counters, loop time
@@ -331,16 +331,21 @@ int main(int argc, char** argv) {
   if (file.realization == "float32") {
     using C = rt::Controller<rt::Float32>;
     std::vector<rt::Design<rt::Float32>> d_only;
+    std::vector<rt::Design<rt::Float32>> pi_only;
     d_only.reserve(n_designs);
+    pi_only.reserve(n_designs);
     std::vector<C> laws;
     std::vector<C> derivs;
     laws.reserve(n_designs);
     derivs.reserve(n_designs);
     for (std::size_t i = 0; i < n_designs; ++i) {
-      laws.emplace_back(file.f32[i]);
       if (cfg.derivative_on == fw::DerivativeOn::measurement) {
+        pi_only.push_back(lc::without_derivative(file.f32[i]));
+        laws.emplace_back(pi_only.back());
         d_only.push_back(lc::derivative_only(file.f32[i]));
         derivs.emplace_back(d_only.back());
+      } else {
+        laws.emplace_back(file.f32[i]);
       }
     }
     return run<C>(o, file, cfg, laws, derivs);
@@ -348,7 +353,9 @@ int main(int argc, char** argv) {
   using Q = rt::Controller<rt::Q31>;
   using L = fw::Q31Law<Q>;
   std::vector<rt::Design<rt::Q31>> d_only;
+  std::vector<rt::Design<rt::Q31>> pi_only;
   d_only.reserve(n_designs);
+  pi_only.reserve(n_designs);
   std::vector<Q> qlaws;
   std::vector<Q> qderivs;
   qlaws.reserve(n_designs);
@@ -356,7 +363,12 @@ int main(int argc, char** argv) {
   std::vector<L> laws;
   std::vector<L> derivs;
   for (std::size_t i = 0; i < n_designs; ++i) {
-    qlaws.emplace_back(file.q31[i]);
+    if (cfg.derivative_on == fw::DerivativeOn::measurement) {
+      pi_only.push_back(lc::without_derivative(file.q31[i]));
+      qlaws.emplace_back(pi_only.back());
+    } else {
+      qlaws.emplace_back(file.q31[i]);
+    }
     laws.emplace_back(qlaws.back(), file.error_full_scale, file.command_full_scale);
     if (cfg.derivative_on == fw::DerivativeOn::measurement) {
       d_only.push_back(lc::derivative_only(file.q31[i]));

@@ -17,11 +17,13 @@ TEST(BusLoad, WorstCaseFrameLengthsMatchDavisEtAl2007) {
 }
 
 TEST(BusLoad, ProtocolAt1kHzOn500kbit) {
-  // By hand: measurement and command, 4 bytes each, 1000/s: 2 x 95 x 1000 = 190000 bit/s;
-  // status 8 bytes at 100/s: 13500; status2 8 bytes and set-point 4 bytes at 10/s: 1350 + 950.
-  // Sum 205800 bit/s = 41.16 % of 500 kbit/s worst case; 171000 bit/s = 34.2 % without stuffing.
-  EXPECT_NEAR(avr_bus_load(kDefaultBitrate_bit_s, true), 0.4116, 1e-9);
-  EXPECT_NEAR(avr_bus_load(kDefaultBitrate_bit_s, false), 0.3420, 1e-9);
+  // By hand: measurement 5 bytes (105 bits worst case: 8*5 + 47 + floor(73/4)) and command 4 bytes
+  // (95 bits), 1000/s: 105000 + 95000; status 8 bytes at 100/s: 13500; status2 8 bytes and
+  // set-point 5 bytes at 10/s: 1350 + 1050. Sum 215900 bit/s = 43.18 % of 500 kbit/s worst case;
+  // without stuffing 87000 + 79000 + 11100 + 1110 + 870 = 179080 bit/s = 35.816 %.
+  EXPECT_EQ(frame_bits_worst_case(5, false), 105u);
+  EXPECT_NEAR(avr_bus_load(kDefaultBitrate_bit_s, true), 0.4318, 1e-9);
+  EXPECT_NEAR(avr_bus_load(kDefaultBitrate_bit_s, false), 0.35816, 1e-9);
   EXPECT_LT(avr_bus_load(kDefaultBitrate_bit_s, true), 0.5) << "leave half the bus to others";
 }
 

@@ -16,14 +16,40 @@ using namespace fopid::can;
 using namespace fopid::can::avr;
 
 TEST(Codec, MeasurementLayoutIsLittleEndianAtByte2) {
-  // 1.0 pu / 0.0001 = 10000 = 0x2710, counter 5 in the low nibble of byte 1.
-  const Frame f = encode(Measurement{1.0f}, 5);
+  // 1.0 pu / 2^-22 = 4194304 = 0x400000 in bytes 2..4, counter 5 in the low nibble of byte 1;
+  // 1.25 pu + 3 LSB = 0x500003.
+  Frame f = encode(Measurement{1.0f}, 5);
   EXPECT_EQ(f.id, 0x100u);
-  EXPECT_EQ(f.dlc, 4);
+  EXPECT_EQ(f.dlc, 5);
   EXPECT_EQ(f.data[1], 0x05);
-  EXPECT_EQ(f.data[2], 0x10);
-  EXPECT_EQ(f.data[3], 0x27);
-  for (int i = 4; i < 8; ++i) EXPECT_EQ(f.data[i], 0);
+  EXPECT_EQ(f.data[2], 0x00);
+  EXPECT_EQ(f.data[3], 0x00);
+  EXPECT_EQ(f.data[4], 0x40);
+  for (int i = 5; i < 8; ++i) EXPECT_EQ(f.data[i], 0);
+  f = encode(Measurement{1.25f + 3.0f / 4194304.0f}, 0);
+  EXPECT_EQ(f.data[2], 0x03);
+  EXPECT_EQ(f.data[3], 0x00);
+  EXPECT_EQ(f.data[4], 0x50);
+}
+
+TEST(Codec, VoltageSignalsAreExactInFloat32) {
+  // Every float32 in [2, 3] is a multiple of 2^-22 and below 2 every multiple of 2^-22 is a float:
+  // a float voltage on the grid survives encode/decode bit for bit, also above 2^23 raw counts
+  // where adding 0.5f before truncation would round an integer up.
+  for (float v : {2.0f, 2.9999998f, 3.0f, 1.0f + 1.0f / 4194304.0f, 0.5f, 0.0f, 2.5f - 1.0f / 4194304.0f}) {
+    Measurement m{};
+    ASSERT_EQ(decode(encode(Measurement{v}, 0), m), DecodeStatus::ok) << v;
+    EXPECT_EQ(m.terminal_voltage_pu, v);
+    SetPoint sp{};
+    ASSERT_EQ(decode(encode(SetPoint{v, true}, 0), sp), DecodeStatus::ok) << v;
+    EXPECT_EQ(sp.voltage_ref_pu, v);
+  }
+  // Half an LSB rounds away from zero, just below half an LSB rounds down.
+  Measurement m{};
+  ASSERT_EQ(decode(encode(Measurement{1.0f + 0.5f / 4194304.0f}, 0), m), DecodeStatus::ok);
+  EXPECT_EQ(m.terminal_voltage_pu, 1.0f + 1.0f / 4194304.0f);
+  ASSERT_EQ(decode(encode(Measurement{0.25f + 0.375f / 4194304.0f}, 0), m), DecodeStatus::ok);
+  EXPECT_EQ(m.terminal_voltage_pu, 0.25f);
 }
 
 TEST(Codec, FieldCommandNegativeIsTwosComplement) {
@@ -39,11 +65,11 @@ TEST(Codec, FieldCommandNegativeIsTwosComplement) {
 }
 
 TEST(Codec, MeasurementRoundTripWithinHalfLsb) {
-  for (int k = 0; k <= 3000; ++k) {
+  for (int k = 0; k < 3000; ++k) {
     const float v = static_cast<float>(k) * 0.001f + 0.00003f;
     Measurement back{};
     ASSERT_EQ(decode(encode(Measurement{v}, 0), back), DecodeStatus::ok);
-    ASSERT_LE(std::fabs(back.terminal_voltage_pu - v), 0.00005f + 1e-6f) << v;
+    ASSERT_LE(std::fabs(back.terminal_voltage_pu - v), 0.5f / 4194304.0f) << v;
   }
 }
 
@@ -51,7 +77,7 @@ TEST(Codec, SetPointDesignAndStatusRoundTrip) {
   SetPoint sp{};
   ASSERT_EQ(decode(encode(SetPoint{1.05f, true}, 9), sp), DecodeStatus::ok);
   EXPECT_TRUE(sp.enable);
-  EXPECT_NEAR(sp.voltage_ref_pu, 1.05f, 0.00005f);
+  EXPECT_NEAR(sp.voltage_ref_pu, 1.05f, 0.5f / 4194304.0f);
 
   DesignSelect ds{};
   ASSERT_EQ(decode(encode(DesignSelect{7}, 1), ds), DecodeStatus::ok);
@@ -91,10 +117,11 @@ TEST(Codec, EncodeSaturatesToDbcRange) {
 }
 
 TEST(Codec, DecodeRejectsOutOfRangeRawValues) {
-  // Raw 0xFFFF on the terminal voltage is 6.5535 pu: representable, but beyond the DBC's [0|3].
+  // Raw 0xFFFFFF on the terminal voltage is 4 - 2^-22 pu: representable, but beyond the DBC's [0|3].
   Frame f = encode(Measurement{1.0f}, 0);
   f.data[2] = 0xFF;
   f.data[3] = 0xFF;
+  f.data[4] = 0xFF;
   Measurement m{};
   EXPECT_EQ(decode(f, m), DecodeStatus::out_of_range);
   // Exactly the DBC maximum passes.

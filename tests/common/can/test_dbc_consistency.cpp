@@ -58,17 +58,18 @@ struct Alteration {
 
 TEST(DbcConsistency, AlteredCopiesOfTheDbcAreRejected) {
   const Alteration cases[] = {
-      {"factor", "16|16@1+ (0.0001,0) [0|3] \"pu\" CTRL\n\nBO_ 272",
-       "16|16@1+ (0.001,0) [0|3] \"pu\" CTRL\n\nBO_ 272", "Meas_TerminalVoltage: factor"},
+      {"factor", "16|24@1+ (2.384185791015625E-007,0) [0|3] \"pu\" CTRL\n\nBO_ 272",
+       "16|24@1+ (0.0001,0) [0|3] \"pu\" CTRL\n\nBO_ 272", "Meas_TerminalVoltage: factor"},
       {"offset", "(0.001,0) [-30|30]", "(0.001,-1) [-30|30]", "Cmd_FieldVoltage: offset"},
       {"start bit", "St_LoopTime : 56|8", "St_LoopTime : 48|8", "St_LoopTime: start bit"},
       {"length", "Ds_DesignIndex : 16|8", "Ds_DesignIndex : 16|7", "Ds_DesignIndex: length"},
       {"sign", "Cmd_FieldVoltage : 16|16@1-", "Cmd_FieldVoltage : 16|16@1+", "Cmd_FieldVoltage: signedness"},
-      {"byte order", "Sp_VoltageRef : 16|16@1+", "Sp_VoltageRef : 16|16@0+", "Sp_VoltageRef: DBC says big-endian"},
+      {"byte order", "Sp_VoltageRef : 16|24@1+", "Sp_VoltageRef : 16|24@0+", "Sp_VoltageRef: DBC says big-endian"},
       {"range", "[0|1020]", "[0|1000]", "St_LoopTime: maximum"},
+      {"voltage length", "Sp_VoltageRef : 16|24", "Sp_VoltageRef : 16|16", "Sp_VoltageRef: length"},
       {"dlc", "BO_ 304 AVR_DesignSelect: 3 OPER", "BO_ 304 AVR_DesignSelect: 4 OPER", "AVR_DesignSelect: DLC"},
       {"identifier", "BO_ 321 AVR_Status2:", "BO_ 322 AVR_Status2:", "AVR_Status2: message missing"},
-      {"transmitter", "BO_ 288 AVR_SetPoint: 4 OPER", "BO_ 288 AVR_SetPoint: 4 PLANT", "AVR_SetPoint: transmitter"},
+      {"transmitter", "BO_ 288 AVR_SetPoint: 5 OPER", "BO_ 288 AVR_SetPoint: 5 PLANT", "AVR_SetPoint: transmitter"},
       {"receiver", "Meas_Counter : 8|4@1+ (1,0) [0|15] \"\" CTRL", "Meas_Counter : 8|4@1+ (1,0) [0|15] \"\" EXC",
        "Meas_Counter: receivers"},
       {"cycle time", "BA_ \"GenMsgCycleTime\" BO_ 256 1;", "BA_ \"GenMsgCycleTime\" BO_ 256 2;",

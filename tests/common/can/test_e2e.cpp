@@ -17,7 +17,7 @@ using namespace fopid::can::avr;
 TEST(E2e, CrcCoversDataIdLowByteFirstThenPayload) {
   const Frame f = encode(Measurement{1.0f}, 5);
   // Independent computation with the plain CRC function over the documented byte sequence.
-  const std::uint8_t seq[] = {0x01, 0x11, f.data[1], f.data[2], f.data[3]};
+  const std::uint8_t seq[] = {0x01, 0x11, f.data[1], f.data[2], f.data[3], f.data[4]};
   EXPECT_EQ(f.data[0], crc8_sae_j1850(seq, sizeof seq));
 }
 

@@ -204,8 +204,9 @@ TEST(ControlApp, MeasurementBeyondDbcRangeIsOutOfRange) {
   Rig<TestPi> r;
   r.start_running();
   can::Frame f = can::avr::encode(Measurement{1.0f}, 0);
-  f.data[2] = 0xB8;  // 35000 * 0.0001 = 3.5 pu > 3 pu
-  f.data[3] = 0x88;
+  f.data[2] = 0x00;  // 0xE00000 * 2^-22 = 3.5 pu > 3 pu
+  f.data[3] = 0x00;
+  f.data[4] = 0xE0;
   can::e2e_protect(f, can::avr::kMeasurement, r.meas_ctr++);
   r.hal.rx.push_back(f);
   r.step();
@@ -447,8 +448,11 @@ TEST(ControlApp, DerivativeOnErrorKicksDerivativeOnMeasurementDoesNot) {
   TestPd donly{};
   donly.kp = 0.0f;
   donly.kd = 0.01f;
+  TestPd ponly{};  // the law of derivative on the measurement: the design without its derivative
+  ponly.kp = 1.0f;
+  ponly.kd = 0.0f;
   for (auto where : {DerivativeOn::error, DerivativeOn::measurement}) {
-    Rig<TestPd> r(1, pd);
+    Rig<TestPd> r(1, where == DerivativeOn::error ? pd : ponly);
     r.derivs[0] = donly;
     r.cfg.derivative_on = where;
     r.cfg.setpoint_rate_pu_per_s = 10.0f;

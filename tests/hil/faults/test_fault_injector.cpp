@@ -100,9 +100,9 @@ TEST(FaultInjector, NanAndOutOfRangePassE2eButFailTheRangeCheck) {
   for (auto s : classify(bus)) EXPECT_EQ(s, E2eStatus::ok);
   avr::Measurement m{};
   EXPECT_EQ(avr::decode(bus[1][0], m), avr::DecodeStatus::out_of_range);
-  EXPECT_EQ(fopid::can::raw_get(bus[1][0], avr::kMeasurementSignals[2]), 0xFFFFu);
+  EXPECT_EQ(fopid::can::raw_get(bus[1][0], avr::kMeasurementSignals[2]), 0xFFFFFFu);
   EXPECT_EQ(avr::decode(bus[3][0], m), avr::DecodeStatus::out_of_range);
-  EXPECT_EQ(fopid::can::raw_get(bus[3][0], avr::kMeasurementSignals[2]), 35000u);
+  EXPECT_EQ(fopid::can::raw_get(bus[3][0], avr::kMeasurementSignals[2]), 14680064u);  // 3.5 * 2^22
   EXPECT_EQ(avr::decode(bus[4][0], m), avr::DecodeStatus::ok);
 }
 
@@ -189,7 +189,7 @@ TEST(FaultInjector, ErrorFramesAndSilence) {
 TEST(FaultInjector, ParseRejectsUnknownFieldsAndBadValues) {
   fopid::hil::FaultSpec f;
   std::string error;
-  EXPECT_FALSE(fopid::hil::parse_fault(nlohmann::json::parse(R"({"type": "wrong_dlc", "at_s": 1, "dlc": 4})"), 1e-3, f,
+  EXPECT_FALSE(fopid::hil::parse_fault(nlohmann::json::parse(R"({"type": "wrong_dlc", "at_s": 1, "dlc": 5})"), 1e-3, f,
                                        error, "faults[0]"));
   EXPECT_NE(error.find("faults[0].dlc"), std::string::npos) << error;
   EXPECT_FALSE(fopid::hil::parse_fault(nlohmann::json::parse(R"({"type": "loss", "from_s": 1, "to_s": 2, "rate": 2})"),

@@ -18,7 +18,8 @@ set_tests_properties(sil_emit_coefficients PROPERTIES LABELS sil FIXTURES_SETUP 
 
 add_test(NAME sil_scenarios_over_vcan
   COMMAND fopid-hil-run --out "${_sil}/runs" --coeffs-dir "${_sil}/coeffs"
-          "${_scen}/b1_step.json" "${_scen}/b2_step.json" ${_fault_scenarios})
+          "${_scen}/b1_step.json" "${_scen}/b2_step.json" "${_scen}/b1_step_dmeas.json"
+          "${_scen}/b2_step_dmeas.json" ${_fault_scenarios})
 set_tests_properties(sil_scenarios_over_vcan PROPERTIES LABELS sil TIMEOUT 900
   FIXTURES_REQUIRED sil_coeffs FIXTURES_SETUP sil_results)
 add_dependencies(fopid_test_emit_coeffs fopid-ctrl fopid-hil-run fopid-hil-plant)
@@ -30,3 +31,51 @@ target_compile_definitions(test_sil_results PRIVATE FOPID_SOURCE_DIR="${FOPID_SO
   FOPID_BINARY_DIR="${CMAKE_BINARY_DIR}" FOPID_SIL_DIR="${_sil}")
 gtest_discover_tests(test_sil_results PROPERTIES LABELS sil FIXTURES_REQUIRED "sil_results;sil_coeffs"
   DISCOVERY_TIMEOUT 60)
+
+# One LSB of the measured voltage against the command: the DBC scaling must not let the FOPID
+# derivative (high-frequency gain near 1e5) turn quantisation into chatter.
+add_executable(test_quantisation_noise test_quantisation_noise.cpp)
+fopid_warnings(test_quantisation_noise)
+target_link_libraries(test_quantisation_noise PRIVATE GTest::gtest_main fopid_hil_runner fopid_realize)
+target_compile_definitions(test_quantisation_noise PRIVATE FOPID_SIL_DIR="${_sil}")
+gtest_discover_tests(test_quantisation_noise PROPERTIES LABELS sil FIXTURES_REQUIRED sil_coeffs
+  DISCOVERY_TIMEOUT 60)
+
+# Step metrics of the derivative-on-measurement runs against the design core's continuous loop.
+add_executable(test_sil_prediction test_sil_prediction.cpp)
+fopid_warnings(test_sil_prediction)
+target_link_libraries(test_sil_prediction PRIVATE GTest::gtest_main fopid_design fopid_hil_test_support)
+target_compile_definitions(test_sil_prediction PRIVATE FOPID_SIL_DIR="${_sil}")
+gtest_discover_tests(test_sil_prediction PROPERTIES LABELS sil FIXTURES_REQUIRED sil_results
+  DISCOVERY_TIMEOUT 60)
+
+# Robustness study (paper Table 2 pair D1/D2 at loop-gain x1, 3, 5, 8, 12, 17) over vcan, its
+# table and plots (fopid-hil-study), and the checks on them.
+file(GLOB _robust_scenarios "${_scen}/robustness/*.json")
+list(SORT _robust_scenarios)
+add_test(NAME sil_robustness_over_vcan
+  COMMAND fopid-hil-run --out "${_sil}/robust-runs" --coeffs-dir "${_sil}/coeffs" --no-plot ${_robust_scenarios})
+set_tests_properties(sil_robustness_over_vcan PROPERTIES LABELS sil TIMEOUT 900
+  FIXTURES_REQUIRED sil_coeffs FIXTURES_SETUP sil_robust_runs)
+add_test(NAME sil_robustness_table
+  COMMAND fopid-hil-study --runs "${_sil}/robust-runs" --out "${_sil}/robustness" ${_robust_scenarios})
+set_tests_properties(sil_robustness_table PROPERTIES LABELS sil FIXTURES_REQUIRED sil_robust_runs
+  FIXTURES_SETUP sil_robustness)
+add_dependencies(fopid_test_emit_coeffs fopid-hil-study)
+
+add_executable(test_sil_robustness test_sil_robustness.cpp)
+fopid_warnings(test_sil_robustness)
+target_link_libraries(test_sil_robustness PRIVATE GTest::gtest_main fopid_hil_runner fopid_hil_test_support)
+target_compile_definitions(test_sil_robustness PRIVATE FOPID_SOURCE_DIR="${FOPID_SOURCE_ROOT}"
+  FOPID_SIL_DIR="${_sil}")
+gtest_discover_tests(test_sil_robustness PROPERTIES LABELS sil FIXTURES_REQUIRED "sil_robustness;sil_coeffs"
+  DISCOVERY_TIMEOUT 60)
+
+# cansend / canplayer / candump -L against fopid-ctrl in its own sandbox.
+add_executable(test_sil_interop test_sil_interop.cpp)
+fopid_warnings(test_sil_interop)
+target_link_libraries(test_sil_interop PRIVATE GTest::gtest_main fopid_hil_runner fopid_hil_test_support)
+target_compile_definitions(test_sil_interop PRIVATE FOPID_BINARY_DIR="${CMAKE_BINARY_DIR}" FOPID_SIL_DIR="${_sil}")
+add_dependencies(test_sil_interop fopid-ctrl)
+gtest_discover_tests(test_sil_interop PROPERTIES LABELS sil FIXTURES_REQUIRED sil_coeffs DISCOVERY_TIMEOUT 60
+  TIMEOUT 300)

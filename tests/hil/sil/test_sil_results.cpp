@@ -65,11 +65,17 @@ void compare_with_reference(const std::string& name, const std::string& coeffs) 
 
 TEST(SilOverVcan, B1StepEqualsInProcessReference) { compare_with_reference("b1_step", "b1.json"); }
 TEST(SilOverVcan, B2StepEqualsInProcessReference) { compare_with_reference("b2_step", "b2.json"); }
+TEST(SilOverVcan, B1DerivativeOnMeasurementEqualsInProcessReference) {
+  compare_with_reference("b1_step_dmeas", "b1.json");
+}
+TEST(SilOverVcan, B2DerivativeOnMeasurementEqualsInProcessReference) {
+  compare_with_reference("b2_step_dmeas", "b2.json");
+}
 
 TEST(SilOverVcan, EveryScenarioPassedItsAssertions) {
   const auto summary = nlohmann::json::parse(read_text(kSil + "/runs/summary.json"), nullptr, false);
   ASSERT_TRUE(summary.is_array());
-  EXPECT_EQ(summary.size(), 14u);  // two steps and twelve fault classes
+  EXPECT_EQ(summary.size(), 16u);  // four steps and twelve fault classes
   for (const auto& s : summary) EXPECT_TRUE(s["passed"].get<bool>()) << s.dump();
 }
 

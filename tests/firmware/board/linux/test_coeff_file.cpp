@@ -68,6 +68,23 @@ TEST(CoeffFile, DerivativeOnlyDesignKeepsJustTheDerivativeBranch) {
   EXPECT_EQ(z.step(1.0f), 0.0f);
 }
 
+TEST(CoeffFile, WithoutDerivativeKeepsPAndIAndTheLimits) {
+  // The sum of the two parts is the whole law while nothing saturates.
+  const PidFixture p;
+  const CoeffFile f = parse_coeff_json(fixture_json(p).dump(), "fixture.json");
+  const auto pi = without_derivative(f.f32[0]);
+  ASSERT_EQ(pi.n_branches, 2u);
+  for (std::size_t b = 0; b < pi.n_branches; ++b) EXPECT_NE(pi.branches[b].kind, rt::BranchKind::derivative);
+  EXPECT_EQ(pi.out_min, f.f32[0].out_min);
+  EXPECT_EQ(pi.out_max, f.f32[0].out_max);
+  const auto d = derivative_only(f.f32[0]);
+  rt::Controller<rt::Float32> whole(f.f32[0]), a(pi), b(d);
+  for (int n = 0; n < 5; ++n) {
+    const float e = 0.3f * static_cast<float>(n % 3) - 0.1f;
+    EXPECT_NEAR(whole.step(e), a.step(e) + b.step(e), 1e-6f) << n;
+  }
+}
+
 TEST(CoeffFile, DamageIsRejectedNamingTheField) {
   const PidFixture p;
   auto doc = fixture_json(p);
