@@ -22,7 +22,7 @@ std::map<std::string, double> timing(const std::string& path) {
   return t;
 }
 
-void BM_SilLockstep10s(benchmark::State& state) {
+void run_bench(benchmark::State& state, const char* extra_args) {
   const std::string bin = std::string(FOPID_BINARY_DIR) + "/bin";
   const std::string work = std::string(FOPID_BINARY_DIR) + "/bench-results/hil";
   const std::string coeffs = work + "/coeffs";
@@ -30,7 +30,7 @@ void BM_SilLockstep10s(benchmark::State& state) {
     state.SkipWithError("cannot write the coefficient files");
     return;
   }
-  const std::string cmd = "'" + bin + "/fopid-hil-run' --no-plot --out '" + work + "/run' --coeffs-dir '" + coeffs +
+  const std::string cmd = "'" + bin + "/fopid-hil-run' --no-plot " + extra_args + " --out '" + work + "/run' --coeffs-dir '" + coeffs +
                           "' '" + FOPID_SOURCE_DIR + "/hil/scenarios/bench_b1_10s.json' >/dev/null";
   double boot = 0.0, scenario = 0.0;
   for (auto _ : state) {
@@ -47,7 +47,13 @@ void BM_SilLockstep10s(benchmark::State& state) {
   state.counters["scenario_s"] = scenario / n;
 }
 
+// As the SIL suite runs: candump -L records the whole bus (bus.log) beside the plant's frames.log.
+void BM_SilLockstep10s(benchmark::State& state) { run_bench(state, ""); }
+// Without the whole-bus recorder (fopid-hil-run --no-bus-log): plant and controller only.
+void BM_SilLockstep10sNoBusLog(benchmark::State& state) { run_bench(state, "--no-bus-log"); }
+
 BENCHMARK(BM_SilLockstep10s)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_SilLockstep10sNoBusLog)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 

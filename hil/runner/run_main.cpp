@@ -1,6 +1,7 @@
 // fopid-hil-run: runs SIL scenarios of the AVR controller over a virtual CAN bus.
 //
-//   fopid-hil-run --out DIR [--ctrl PATH] [--coeffs-dir DIR] [--sandbox auto|host|uml] SCENARIO.json...
+//   fopid-hil-run --out DIR [--ctrl PATH] [--coeffs-dir DIR] [--sandbox auto|host|uml] [--no-plot]
+//                 [--no-bus-log] SCENARIO.json...
 //
 // One sandbox serves all scenarios (a host vcan where the kernel has one and we may create it,
 // else one User-Mode Linux boot). Per scenario, DIR/<name>/ holds: trace.csv, frames.log (the
@@ -32,6 +33,8 @@ int main(int argc, char** argv) {
   app.add_option("--sandbox", opt.sandbox_mode, "auto, host or uml")->check(CLI::IsMember({"auto", "host", "uml"}));
   app.add_option("--timeout", opt.timeout_s, "sandbox time limit, seconds")->check(CLI::Range(1, 36000));
   app.add_flag("--no-plot", no_plot, "skip the gnuplot step plots");
+  bool no_bus_log = false;
+  app.add_flag("--no-bus-log", no_bus_log, "do not record the whole bus with candump -L (bus.log); frames.log stays");
   app.add_option("scenarios", paths, "scenario JSON files")->required();
   try {
     app.parse(argc, argv);
@@ -41,6 +44,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   opt.plot = !no_plot;
+  opt.record_bus = !no_bus_log;
   const std::string bin = fopid::hil::executable_dir();
   if (opt.ctrl_path.empty()) opt.ctrl_path = bin + "/fopid-ctrl";
   opt.plant_path = bin + "/fopid-hil-plant";

@@ -66,18 +66,21 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
     // Idle steps exist for silent plants; a long default keeps a slow guest from inserting one.
     if (!has_idle && !s.realtime) ctrl += " --idle-step-ms 2000";
     ctrl += " --quiet --stats \"$d/ctrl_stats.json\"";
+    const char* dump_start = opt.record_bus ? "candump -L \"$iface\" > \"$d/bus.log\" 2>\"$d/candump.err\" &\n"
+                                              "dump=$!\n"
+                                            : "";
+    const char* dump_stop = opt.record_bus ? "kill -INT $dump 2>/dev/null; wait $dump\n" : "";
     script += fmt::format(
         "d={d}\n"
-        "candump -L \"$iface\" > \"$d/bus.log\" 2>\"$d/candump.err\" &\n"
-        "dump=$!\n"
+        "{dump_start}"
         "{ctrl} > \"$d/ctrl.log\" 2>&1 &\n"
         "ctrl=$!\n"
         "sleep 0.1\n"
         "{plant} --scenario {scen} --iface \"$iface\" --out \"$d\" > \"$d/plant.log\" 2>&1\n"
         "echo $? > \"$d/plant.rc\"\n"
         "kill -INT $ctrl 2>/dev/null; wait $ctrl; echo $? > \"$d/ctrl.rc\"\n"
-        "kill -INT $dump 2>/dev/null; wait $dump\n",
-        fmt::arg("d", sh_quote(d)), fmt::arg("ctrl", ctrl), fmt::arg("plant", sh_quote(opt.plant_path)),
+        "{dump_stop}",
+        fmt::arg("d", sh_quote(d)), fmt::arg("dump_start", dump_start), fmt::arg("dump_stop", dump_stop), fmt::arg("ctrl", ctrl), fmt::arg("plant", sh_quote(opt.plant_path)),
         fmt::arg("scen", sh_quote(fs::absolute(paths[i]).string())));
   }
   const std::string script_path = opt.out_dir + "/guest.sh";

@@ -18,6 +18,9 @@ struct BatchOptions {
   std::string sandbox_mode = "auto";
   int timeout_s = 600;
   bool plot = true;
+  // candump -L of the whole bus into <scenario>/bus.log. In a UML guest the extra reader costs
+  // a wake-up and two syscalls per frame (about a third of a lockstep run's wall time).
+  bool record_bus = true;
 };
 
 struct BatchResult {
