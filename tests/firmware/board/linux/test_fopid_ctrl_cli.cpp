@@ -108,7 +108,7 @@ TEST(FopidCtrlCli, HelpDocumentsFramesAndTiming) {
   EXPECT_EQ(r.code, 0);
   for (const char* s : {"0x100 AVR_Measurement", "0x110 AVR_FieldCommand", "0x120 AVR_SetPoint", "0x130 AVR_DesignSelect",
                         "0x140 AVR_Status", "0x141 AVR_Status2", "lockstep", "TIMER_ABSTIME", "SCHED_FIFO",
-                        "CRC-8/SAE-J1850", "41.2 %", "Exit codes"}) {
+                        "CRC-8/SAE-J1850", "43.2 %", "Exit codes"}) {
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
   }
 }
