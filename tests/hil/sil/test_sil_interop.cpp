@@ -69,11 +69,16 @@ TEST(SilInterop, CansendCanplayerAndCandumpDriveTheController) {
       "ctrl=$!\n"
       "wait $ready\n"
       "grep -q '110#' ready.log || { echo 'fopid-ctrl sent no INIT command' >&2; exit 5; }\n"
-      "sleep 0.05\n"
+      // Completion: the controller may lag the 1 kHz replay in a loaded guest (it is lockstep and
+      // loses nothing, but it must not be stopped early); wait for its kFrames replies.
+      "candump -n " + std::to_string(kFrames) + " -T 30000 \"$FOPID_CAN_IFACE,110:7FF\" > /dev/null 2>&1 &\n"
+      "replies=$!\n"
+      "sleep 0.3\n"
       "cansend \"$FOPID_CAN_IFACE\" 120#" + hex_of(sp) + "\n"
       "sleep 0.05\n"
       "canplayer -I measurements.log \"$FOPID_CAN_IFACE=rec0\"\n"
-      "sleep 0.3\n"
+      "wait $replies || true\n"
+      "sleep 0.1\n"
       "kill -INT $ctrl; wait $ctrl; echo $? > ctrl.rc\n"
       "kill -INT $dump; wait $dump || true\n";
   write_text(dir + "/script.sh", script);
