@@ -3,6 +3,8 @@
 // computed through the runtime's content_checksum on an independently filled table.
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
 #include <cstdint>
 #include <fstream>
 #include <string>
@@ -73,8 +75,9 @@ inline nlohmann::json fixture_json(const PidFixture& p) {
   return doc;
 }
 
+// One file per test process: CTest runs the discovered tests in parallel processes.
 inline std::string write_fixture(const nlohmann::json& doc, const std::string& name) {
-  const std::string path = std::string(FOPID_BINARY_DIR) + "/" + name;
+  const std::string path = std::string(FOPID_BINARY_DIR) + "/" + std::to_string(::getpid()) + "_" + name;
   std::ofstream(path) << doc.dump(2);
   return path;
 }

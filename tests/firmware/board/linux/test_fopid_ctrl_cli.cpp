@@ -35,8 +35,10 @@ std::string slurp(const std::string& path) {
 
 CliRun run(const std::string& args) {
   const std::string bin = std::string(FOPID_BINARY_DIR) + "/bin/fopid-ctrl";
-  const std::string out = std::string(FOPID_BINARY_DIR) + "/cli_out.txt";
-  const std::string err = std::string(FOPID_BINARY_DIR) + "/cli_err.txt";
+  // Per process: CTest runs the discovered tests in parallel.
+  const std::string tag = std::to_string(::getpid());
+  const std::string out = std::string(FOPID_BINARY_DIR) + "/cli_out_" + tag + ".txt";
+  const std::string err = std::string(FOPID_BINARY_DIR) + "/cli_err_" + tag + ".txt";
   const int st = std::system((bin + " " + args + " >" + out + " 2>" + err).c_str());
   CliRun r;
   r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
