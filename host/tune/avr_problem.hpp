@@ -11,9 +11,16 @@
 //     + max(0, gm_floor_db - gm_db) / 20      gm_floor_db = max(0, --min-gm-db)   GM > 0 (or floor)
 //     + max(0, ms - max_ms) / max_ms                                       optional --max-ms
 //     + max(0, wgc - max_wgc) / max_wgc                                    optional --max-wgc
+//     + max(0, log10(noise_gain / max_noise_gain))                optional --max-noise-gain (discrete)
 // Each term is 0 when its constraint holds, so v = 0 exactly on the feasible set, and v grows with
 // the distance from it, which gives the sort a gradient through infeasible regions.
 // An evaluation that throws (it should not inside the box) counts as v = 1e6.
+//
+// With `discrete` set (tune --approx discrete) every candidate is evaluated as deployed
+// (realize::evaluate_discrete): Oustaloup model with the integer split, derivative roll-off,
+// discretisation at Ts, coefficient quantisation, ZOH plant and the computation delay; margins from
+// the sampled loop's frequency response on (0, pi/Ts), stability from the eigenvalues of the discrete
+// closed loop. The front is then the "honest" one: what the flashed controller achieves.
 #include <optional>
 #include <span>
 #include <vector>
@@ -22,6 +29,7 @@
 #include "host/design/evaluate.hpp"
 #include "host/design/plant.hpp"
 #include "host/optim/problem.hpp"
+#include "host/realize/evaluate_discrete.hpp"
 
 namespace fopid::tune {
 
@@ -29,13 +37,16 @@ struct PracticalConstraints {
   std::optional<double> max_ms;
   std::optional<double> min_gm_db;
   std::optional<double> max_wgc_rad_s;
+  // --approx discrete only: measurement-noise gain of the realised controller (realize::NoiseGain).
+  std::optional<double> max_noise_gain;
 };
 
 class AvrProblem final : public optim::Problem {
  public:
   AvrProblem(design::ControllerKind kind, std::vector<double> lower, std::vector<double> upper,
              design::AvrPlantParams plant, design::EvalOptions options,
-             PracticalConstraints constraints);
+             PracticalConstraints constraints,
+             std::optional<realize::DiscreteOptions> discrete = std::nullopt);
 
   std::size_t dimension() const override { return lower_.size(); }
   std::size_t objective_count() const override { return 2; }
@@ -45,7 +56,7 @@ class AvrProblem final : public optim::Problem {
 
   design::FopidGains gains(std::span<const double> x) const;
   design::EvalReport report(std::span<const double> x) const;
-  double violation(const design::EvalReport& r) const;
+  double violation(const design::EvalReport& r, double noise_gain = 0.0) const;
   design::ControllerKind kind() const { return kind_; }
 
  private:
@@ -54,6 +65,7 @@ class AvrProblem final : public optim::Problem {
   design::AvrPlantParams plant_;
   design::EvalOptions options_;
   PracticalConstraints constraints_;
+  std::optional<realize::DiscreteOptions> discrete_;
 };
 
 }  // namespace fopid::tune

@@ -56,8 +56,6 @@ TEST(SilInterop, CansendCanplayerAndCandumpDriveTheController) {
   const std::string script =
       "set -e\n"
       "cd \"$FOPID_RESULTS_DIR\"\n"
-      "candump -L -r 1048576 \"$FOPID_CAN_IFACE\" > candump.log 2> candump.err &\n"
-      "dump=$!\n"
       // Readiness: fopid-ctrl's first (INIT) step sends one command; the set-point must not be
       // sent before its socket exists (a loaded guest takes longer than any fixed sleep).
       "candump -L -n 1 -T 30000 \"$FOPID_CAN_IFACE,110:7FF\" > ready.log 2>&1 &\n"
@@ -73,14 +71,17 @@ TEST(SilInterop, CansendCanplayerAndCandumpDriveTheController) {
       // loses nothing, but it must not be stopped early); wait for its kFrames replies.
       "candump -n " + std::to_string(kFrames) + " -T 30000 \"$FOPID_CAN_IFACE,110:7FF\" > /dev/null 2>&1 &\n"
       "replies=$!\n"
+      // The record: candump ends by itself 5 s after the bus fell silent (lockstep: no frames
+      // after the last reply), so it has printed everything it queued; SIGINT would drop that.
+      "candump -L -r 1048576 -T 5000 \"$FOPID_CAN_IFACE\" > candump.log 2> candump.err &\n"
+      "dump=$!\n"
       "sleep 0.3\n"
       "cansend \"$FOPID_CAN_IFACE\" 120#" + hex_of(sp) + "\n"
       "sleep 0.05\n"
       "canplayer -I measurements.log \"$FOPID_CAN_IFACE=rec0\"\n"
       "wait $replies || true\n"
-      "sleep 0.1\n"
-      "kill -INT $ctrl; wait $ctrl; echo $? > ctrl.rc\n"
-      "kill -INT $dump; wait $dump || true\n";
+      "wait $dump || true\n"
+      "kill -INT $ctrl; wait $ctrl; echo $? > ctrl.rc\n";
   write_text(dir + "/script.sh", script);
   const auto r = run_command("'" + kBin + "/fopid-vcan-sandbox' --results '" + dir + "' '" + dir + "/script.sh'", dir);
   ASSERT_EQ(r.exit_code, 0) << "stdout:\n" << r.out << "\nstderr:\n" << r.err;
@@ -100,6 +101,8 @@ TEST(SilInterop, CansendCanplayerAndCandumpDriveTheController) {
     }
     if (f->frame.id == avr::kMeasurement.id) meas.push_back(f->frame);
     if (f->frame.id == avr::kFieldCommand.id) (meas.empty() ? before : cmds).push_back(f->frame);
+    // The recorder starts after fopid-ctrl's INIT command (readiness), so `before` stays empty
+    // unless the guest reorders; it is checked all the same.
     if (f->frame.id == avr::kStatus.id) status.push_back(f->frame);
   }
   EXPECT_TRUE(saw_setpoint);
