@@ -124,10 +124,11 @@ def main():
                           f"{p['min']} / {p['median']} / {p['max']} (min / median / max) |")
     for b in sil["benchmarks"]:
         c = b.get("counters", {})
+        variant = ", no whole-bus candump" if "NoBusLog" in b.get("name", "") else ", with whole-bus candump"
         if "error" in b:
-            md.append(f"| SIL 10 s lockstep incl. sandbox boot (`bench_sil_lockstep`) | error: {b['error']} |")
+            md.append(f"| SIL 10 s lockstep incl. sandbox boot{variant} (`bench_sil_lockstep`) | error: {b['error']} |")
         else:
-            md.append(f"| SIL 10 s lockstep incl. sandbox boot, wall (`bench_sil_lockstep`) | {b['real_time']:.2f} s "
+            md.append(f"| SIL 10 s lockstep incl. sandbox boot{variant}, wall (`bench_sil_lockstep`) | {b['real_time']:.2f} s "
                       f"(boot to vcan {c.get('boot_to_vcan_s', float('nan')):.2f} s, scenario {c.get('scenario_s', float('nan')):.2f} s) |")
     rt = res["sil_realtime"]
     if rt:
