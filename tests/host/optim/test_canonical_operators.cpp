@@ -6,20 +6,9 @@
 #include <vector>
 
 #include "host/optim/prng_source.hpp"
+#include "tests/host/optim/scripted_source.hpp"
 
-namespace {
-
-class Scripted final : public fopid::optim::RandomSource {
- public:
-  explicit Scripted(std::vector<double> v) : v_(std::move(v)) {}
-  double uniform() override { return v_[i_++ % v_.size()]; }
-
- private:
-  std::vector<double> v_;
-  std::size_t i_ = 0;
-};
-
-}  // namespace
+using fopid::optim::test::Scripted;
 
 // Far from the bounds, bounded SBX reduces to Deb's unbounded form beta_q = (2u)^(1/(eta+1)) for
 // u <= 1/2.  With eta = 2 and u = 2^-4: 2u = 1/8, beta_q = 1/2, children = mean -+ beta_q (y2-y1)/2.

@@ -6,20 +6,9 @@
 #include <numbers>
 #include <vector>
 
-namespace {
+#include "tests/host/optim/scripted_source.hpp"
 
-// A scripted source: the draws are known, so normal() and index() can be checked by hand.
-class Scripted final : public fopid::optim::RandomSource {
- public:
-  explicit Scripted(std::vector<double> v) : v_(std::move(v)) {}
-  double uniform() override { return v_[i_++ % v_.size()]; }
-
- private:
-  std::vector<double> v_;
-  std::size_t i_ = 0;
-};
-
-}  // namespace
+using fopid::optim::test::Scripted;
 
 TEST(RandomSource, NormalIsBoxMullerOfTwoDraws) {
   // u1 = 0.75 -> 1 - u1 = 0.25, u2 = 0.125: sqrt(-2 ln 0.25) cos(pi / 4) = sqrt(2 ln 4) / sqrt(2)
