@@ -36,6 +36,7 @@ timeout_s=${FOPID_SANDBOX_TIMEOUT_S:-120}
 uml_kernel=${FOPID_UML_KERNEL:-/usr/bin/linux.uml}
 uml_modules=${FOPID_UML_MODULES:-/usr/lib/uml/modules}
 uml_mem=${FOPID_UML_MEM:-256M}
+guest_init=${FOPID_UML_INIT:-$(cd "$(dirname "$0")" && pwd)/fopid-uml-init}
 script=""
 
 while [ $# -gt 0 ]; do
@@ -110,61 +111,42 @@ run_uml() {
   ver=$(ls "$uml_modules" 2>/dev/null | sort -V | tail -n 1)
   [ -n "$ver" ] || die 91 "no UML module tree under '$uml_modules' (install Debian package user-mode-linux)"
   local kmods="$uml_modules/$ver/kernel"
-  local m
-  for m in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko; do
+  local m can_modules="net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko"
+  for m in $can_modules; do
     [ -f "$kmods/$m" ] || die 91 "UML CAN module missing: $kmods/$m"
   done
-  command -v insmod >/dev/null 2>&1 || die 91 "insmod not found (install Debian package kmod)"
-  command -v ip >/dev/null 2>&1 || die 91 "ip not found (install Debian package iproute2)"
+  [ -x "$guest_init" ] || die 91 "guest init '$guest_init' not found (build the fopid-uml-init target)"
 
   # The guest is root on the host files: it only writes below $sb and $results, and the init
   # script is the only code that runs before the user's script.
   local init="$sb/init.sh"
   {
     echo '#!/bin/sh'
-    echo "sb='$sb'"
-    echo "results='$results'"
-    echo "script='$script'"
-    echo "kmods='$kmods'"
     printf "export PATH='%s'\n" "$PATH"
     printf "export HOME='%s'\n" "${HOME:-/root}"
     [ -n "${LD_LIBRARY_PATH:-}" ] && printf "export LD_LIBRARY_PATH='%s'\n" "$LD_LIBRARY_PATH"
     [ -n "${ASAN_OPTIONS:-}" ] && printf "export ASAN_OPTIONS='%s'\n" "$ASAN_OPTIONS"
     [ -n "${UBSAN_OPTIONS:-}" ] && printf "export UBSAN_OPTIONS='%s'\n" "$UBSAN_OPTIONS"
-    printf "cwd='%s'\n" "$PWD"
-    cat <<'EOF'
-stamp() { echo "$1=$(date +%s.%N)" >>"$sb/timing.env"; }
-stamp t_guest_init
-halt() { sync; poweroff -f; }
-fail() { echo "$1" >"$sb/guest-error.txt"; echo 93 >"$sb/rc"; halt; }
-mount -t proc proc /proc || fail "mount /proc failed in the UML guest"
-mount -t sysfs sys /sys || fail "mount /sys failed in the UML guest"
-# A fresh tmpfs keeps the guest's /dev/shm and /run away from the host's.
-mount -t tmpfs tmpfs /dev/shm 2>/dev/null
-mount -t tmpfs tmpfs /run 2>/dev/null
-for m in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko; do
-  insmod "$kmods/$m" 2>"$sb/insmod.err" || fail "insmod $kmods/$m failed: $(cat "$sb/insmod.err")"
-done
-ip link set up lo 2>/dev/null
-ip link add dev vcan0 type vcan 2>"$sb/ip.err" || fail "ip link add vcan0 type vcan failed: $(cat "$sb/ip.err")"
-ip link set up vcan0 2>"$sb/ip.err" || fail "ip link set up vcan0 failed: $(cat "$sb/ip.err")"
-stamp t_vcan_up
-cd "$cwd" 2>/dev/null || cd "$results"
-FOPID_CAN_IFACE=vcan0 FOPID_RESULTS_DIR=$results FOPID_SANDBOX=uml \
-  sh "$script" >"$sb/stdout.txt" 2>"$sb/stderr.txt" </dev/null
-rc=$?
-stamp t_script_end
-echo "$rc" >"$sb/rc"
-halt
-EOF
+    # PID 1 is fopid-uml-init: one process mounts, loads the modules, raises vcan0 and runs the
+    # script (a process start costs about 0.1 s in the guest; the shell needed nine).
+    printf "exec '%s' --sandbox '%s' --results '%s' --script '%s' --cwd '%s' --iface vcan0" \
+      "$guest_init" "$sb" "$results" "$script" "$PWD"
+    for m in $can_modules; do printf " --module '%s'" "$kmods/$m"; done
+    echo
   } >"$init"
   chmod +x "$init"
 
   mkdir -p "$sb/uml"
+  # Boot time, measured on Debian's 6.1 UML kernel (initcall_debug): 2.8 s to init by default,
+  # 0.5 s with these. pty_init registers 256 legacy BSD ptys (0.7 s); raid6_select_algo
+  # benchmarks RAID-6 syndromes for btrfs (0.9 s); init_zswap (0.7 s) and strp_dev_init (0.3 s)
+  # set up compressed swap and the kTLS/KCM stream parser. The guest uses none of them: no
+  # terminals, no block devices, no swap. Unknown initcall names are ignored by the kernel.
+  local fast_boot="pty.legacy_count=0 initcall_blacklist=raid6_select_algo,init_zswap,strp_dev_init"
   local krc=0
   # con0 on our own fds: the kernel log goes to console.log, nothing reads stdin.
   timeout --kill-after=5 "$timeout_s" "$uml_kernel" mem="$uml_mem" root=/dev/root rootfstype=hostfs rootflags=/ rw \
-    init="$init" uml_dir="$sb/uml" con=null con0=fd:0,fd:1 quiet \
+    init="$init" uml_dir="$sb/uml" con=null con0=fd:0,fd:1 quiet $fast_boot \
     </dev/null >"$sb/console.log" 2>&1 || krc=$?
   rm -rf "$sb/uml"
   if [ -f "$sb/rc" ]; then

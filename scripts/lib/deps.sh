@@ -9,7 +9,7 @@ fopid_packages=(
   gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi
   qemu-system-arm
   python3
-  user-mode-linux kmod iproute2 can-utils
+  user-mode-linux kmod iproute2 can-utils libmnl-dev
   gnuplot-nox
   libpagmo-dev
 )

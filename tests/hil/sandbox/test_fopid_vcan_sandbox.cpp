@@ -2,6 +2,7 @@
 // SocketCAN code are recorded by candump -L inside it, and the host checks the logs afterwards.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -112,6 +113,7 @@ TEST(VcanSandbox, ScriptExitCodeAndOutputComeBack) {
   const std::string dir = fresh_results_dir("sandbox_exit");
   write_text(dir + "/script.sh",
              "ip link show \"$FOPID_CAN_IFACE\" | grep -q 'link/can' || exit 3\n"
+             "ip link show \"$FOPID_CAN_IFACE\" | grep -q '[<,]UP[,>]' || exit 4\n"
              "echo to-stdout; echo to-stderr >&2; exit 7\n");
   const auto r = run_command("'" + kSandbox + "' --results '" + dir + "' '" + dir + "/script.sh'", dir);
   EXPECT_EQ(r.exit_code, 7) << r.err;
@@ -128,6 +130,28 @@ TEST(VcanSandbox, KernelThatDoesNotBootIsAClearFailure) {
                              dir);
   EXPECT_EQ(r.exit_code, 92);
   EXPECT_NE(r.err.find("UML guest did not boot"), std::string::npos) << r.err;
+}
+
+TEST(VcanSandbox, ModuleTheGuestKernelRejectsIsAClearFailure) {
+  const std::string dir = fresh_results_dir("sandbox_badmodule");
+  write_text(dir + "/script.sh", "exit 0\n");
+  // A module tree like Debian's, whose vcan.ko is not a module: the guest init must say so.
+  std::string version;
+  for (const auto& e : std::filesystem::directory_iterator("/usr/lib/uml/modules")) version = e.path().filename().string();
+  ASSERT_FALSE(version.empty());
+  const std::filesystem::path real = "/usr/lib/uml/modules/" + version + "/kernel";
+  const std::filesystem::path fake = std::filesystem::path(dir) / "modules" / version / "kernel";
+  for (const char* m : {"net/can/can.ko", "net/can/can-raw.ko", "drivers/net/can/dev/can-dev.ko"}) {
+    std::filesystem::create_directories((fake / m).parent_path());
+    std::filesystem::copy_file(real / m, fake / m);
+  }
+  write_text((fake / "drivers/net/can/vcan.ko").string(), "not a kernel module\n");
+  const auto r = run_command("FOPID_UML_MODULES='" + dir + "/modules' '" + kSandbox + "' --mode uml --results '" + dir +
+                                 "' '" + dir + "/script.sh'",
+                             dir);
+  EXPECT_EQ(r.exit_code, 93) << r.err;
+  EXPECT_NE(r.err.find("vcan could not be provisioned"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("vcan.ko"), std::string::npos) << r.err;
 }
 
 TEST(VcanSandbox, MissingUmlKernelIsAClearFailure) {
