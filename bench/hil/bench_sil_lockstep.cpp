@@ -47,13 +47,17 @@ void run_bench(benchmark::State& state, const char* extra_args) {
   state.counters["scenario_s"] = scenario / n;
 }
 
-// As the SIL suite runs: candump -L records the whole bus (bus.log) beside the plant's frames.log.
+// As the SIL suite and the demo run: fopid-bus-record logs the whole bus (bus.log) in batches,
+// beside the plant's frames.log.
 void BM_SilLockstep10s(benchmark::State& state) { run_bench(state, ""); }
-// Without the whole-bus recorder (fopid-hil-run --no-bus-log): plant and controller only.
-void BM_SilLockstep10sNoBusLog(benchmark::State& state) { run_bench(state, "--no-bus-log"); }
+// Plant and controller only (fopid-hil-run --bus-log none).
+void BM_SilLockstep10sNoBusLog(benchmark::State& state) { run_bench(state, "--bus-log none"); }
+// The whole bus logged by can-utils' candump -L, which reads frame by frame.
+void BM_SilLockstep10sCandump(benchmark::State& state) { run_bench(state, "--bus-log candump"); }
 
 BENCHMARK(BM_SilLockstep10s)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_SilLockstep10sNoBusLog)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_SilLockstep10sCandump)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 

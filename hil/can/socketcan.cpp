@@ -19,6 +19,16 @@ namespace {
 std::string errno_text(int err) { return std::string(std::strerror(err)); }
 }  // namespace
 
+can::Frame frame_from_kernel(const can_frame& raw) {
+  can::Frame out{};
+  out.error = (raw.can_id & CAN_ERR_FLAG) != 0;
+  out.extended = !out.error && (raw.can_id & CAN_EFF_FLAG) != 0;
+  out.id = out.error ? (raw.can_id & CAN_ERR_MASK) : out.extended ? (raw.can_id & CAN_EFF_MASK) : (raw.can_id & CAN_SFF_MASK);
+  out.dlc = raw.len > 8 ? 8 : raw.len;
+  std::memcpy(out.data, raw.data, 8);
+  return out;
+}
+
 SocketCan::SocketCan(SocketCan&& other) noexcept
     : fd_(other.fd_), drops_(other.drops_), rcvtimeo_ms_(other.rcvtimeo_ms_) {
   other.fd_ = -1;
@@ -168,12 +178,7 @@ RxResult SocketCan::receive(can::Frame& out, std::int64_t timeout_us, std::strin
       *rx_time_us = static_cast<std::uint64_t>(tv.tv_sec) * 1000000u + static_cast<std::uint64_t>(tv.tv_usec);
     }
   }
-  out = can::Frame{};
-  out.error = (raw.can_id & CAN_ERR_FLAG) != 0;
-  out.extended = !out.error && (raw.can_id & CAN_EFF_FLAG) != 0;
-  out.id = out.error ? (raw.can_id & CAN_ERR_MASK) : out.extended ? (raw.can_id & CAN_EFF_MASK) : (raw.can_id & CAN_SFF_MASK);
-  out.dlc = raw.len > 8 ? 8 : raw.len;
-  std::memcpy(out.data, raw.data, 8);
+  out = frame_from_kernel(raw);
   return RxResult::frame;
 }
 

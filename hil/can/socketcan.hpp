@@ -2,6 +2,8 @@
 // The harness's own SocketCAN endpoint (the hil wing may not use the firmware's board driver).
 // Raw CAN socket on a named interface: own frames are not looped back to this socket, error
 // frames are delivered, and kernel-side drops are counted through SO_RXQ_OVFL.
+#include <linux/can.h>
+
 #include <cstdint>
 #include <string>
 
@@ -10,6 +12,9 @@
 namespace fopid::hil {
 
 enum class RxResult { frame, timeout, error };
+
+// The kernel's frame as the shared frame type (error frames keep their class bits as the ID).
+can::Frame frame_from_kernel(const can_frame& raw);
 
 class SocketCan {
  public:

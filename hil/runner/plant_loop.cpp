@@ -132,19 +132,14 @@ class Session {
     return false;
   }
 
-  // Reads frames until `commands` field commands arrived or the timeout passed; returns how many.
   // Handles received frames until the monotonic deadline, or until `commands` command frames have
   // been handled. A receive timeout only re-checks the deadline: the bus rounds its waits, so a
   // timeout can come back slightly before the deadline.
-  // `first_left_us` (when >= 0) is the wait of the first receive, known by the caller without
-  // reading the clock again: one clock_gettime less per lockstep period (a syscall in UML).
   std::uint64_t receive_until(std::int64_t deadline_ns, std::int64_t k,
-                              std::uint64_t commands = std::numeric_limits<std::uint64_t>::max(),
-                              std::int64_t first_left_us = -1) {
+                              std::uint64_t commands = std::numeric_limits<std::uint64_t>::max()) {
     std::uint64_t got = 0;
     while (got < commands) {
-      const std::int64_t left_us = first_left_us >= 0 ? first_left_us : (deadline_ns - mono_ns()) / 1000;
-      first_left_us = -1;
+      const std::int64_t left_us = (deadline_ns - mono_ns()) / 1000;
       if (left_us <= 0) break;
       can::Frame f;
       std::string err;
@@ -158,8 +153,37 @@ class Session {
     return got;
   }
 
+  // Lockstep's wait for the controller's answers; returns how many commands arrived. It is the
+  // per-period hot path, and in a UML guest every system call costs about 50 us, so the common
+  // case (the command is the next frame) reads no clock and keeps the socket's receive timeout
+  // unchanged: every receive waits the full `timeout_us`. The clock is read only after a frame
+  // that is not a command (a status frame, every 10th period), and the wait ends once
+  // `timeout_us` has passed since the first of those. So the controller is declared silent after
+  // `timeout_us` without any frame, and after at most 2 x `timeout_us` while it sends others.
   std::uint64_t await_commands(std::uint64_t commands, std::int64_t timeout_us, std::int64_t k) {
-    return receive_until(mono_ns() + timeout_us * 1000, k, commands, timeout_us);
+    std::uint64_t got = 0;
+    std::int64_t deadline_ns = -1;
+    while (got < commands) {
+      can::Frame f;
+      std::string err;
+      const RxResult rr = bus_.receive(f, timeout_us, err);
+      if (rr == RxResult::error) {
+        fail(err);
+        break;
+      }
+      if (rr == RxResult::timeout) break;
+      if (handle_rx(f, k)) {
+        ++got;
+        continue;
+      }
+      const std::int64_t now_ns = mono_ns();
+      if (deadline_ns < 0) {
+        deadline_ns = now_ns + timeout_us * 1000;
+      } else if (now_ns >= deadline_ns) {
+        break;
+      }
+    }
+    return got;
   }
 
   void listen_for(std::int64_t wait_us, std::int64_t k) { receive_until(mono_ns() + wait_us * 1000, k); }

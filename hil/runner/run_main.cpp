@@ -1,12 +1,13 @@
 // fopid-hil-run: runs SIL scenarios of the AVR controller over a virtual CAN bus.
 //
 //   fopid-hil-run --out DIR [--ctrl PATH] [--coeffs-dir DIR] [--sandbox auto|host|uml] [--no-plot]
-//                 [--no-bus-log] SCENARIO.json...
+//                 [--bus-log batched|candump|none] SCENARIO.json...
 //
 // One sandbox serves all scenarios (a host vcan where the kernel has one and we may create it,
 // else one User-Mode Linux boot). Per scenario, DIR/<name>/ holds: trace.csv, frames.log (the
-// plant's view in candump -L format, simulated time in lockstep), bus.log (candump -L of the
-// whole bus, wall clock), metrics.json, step.png, ctrl.log, ctrl_stats.json, plant.log.
+// plant's view in candump -L format, simulated time in lockstep), bus.log (candump -L format of
+// the whole bus with kernel timestamps, by fopid-bus-record or candump), metrics.json, step.png,
+// ctrl.log, ctrl_stats.json, plant.log.
 // DIR/summary.json lists the verdicts; the summary table goes to stdout.
 // Exit: 0 all scenarios passed, 1 a scenario failed, 2 bad input, 90..99 sandbox failure.
 #include <CLI/CLI.hpp>
@@ -33,8 +34,10 @@ int main(int argc, char** argv) {
   app.add_option("--sandbox", opt.sandbox_mode, "auto, host or uml")->check(CLI::IsMember({"auto", "host", "uml"}));
   app.add_option("--timeout", opt.timeout_s, "sandbox time limit, seconds")->check(CLI::Range(1, 36000));
   app.add_flag("--no-plot", no_plot, "skip the gnuplot step plots");
-  bool no_bus_log = false;
-  app.add_flag("--no-bus-log", no_bus_log, "do not record the whole bus with candump -L (bus.log); frames.log stays");
+  std::string bus_log = "batched";
+  app.add_option("--bus-log", bus_log,
+                 "who records the whole bus into bus.log: batched (fopid-bus-record), candump, or none (frames.log stays)")
+      ->check(CLI::IsMember({"batched", "candump", "none"}));
   app.add_option("scenarios", paths, "scenario JSON files")->required();
   try {
     app.parse(argc, argv);
@@ -44,12 +47,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   opt.plot = !no_plot;
-  opt.record_bus = !no_bus_log;
+  opt.bus_log = bus_log == "candump" ? fopid::hil::BatchOptions::BusLog::candump
+                : bus_log == "none"  ? fopid::hil::BatchOptions::BusLog::none
+                                     : fopid::hil::BatchOptions::BusLog::batched;
   const std::string bin = fopid::hil::executable_dir();
   if (opt.ctrl_path.empty()) opt.ctrl_path = bin + "/fopid-ctrl";
   opt.plant_path = bin + "/fopid-hil-plant";
   opt.sandbox_path = bin + "/fopid-vcan-sandbox";
-  for (const auto& p : {opt.ctrl_path, opt.plant_path, opt.sandbox_path}) {
+  opt.recorder_path = bin + "/fopid-bus-record";
+  for (const auto& p : {opt.ctrl_path, opt.plant_path, opt.sandbox_path, opt.recorder_path}) {
     if (access(p.c_str(), X_OK) != 0) {
       std::fprintf(stderr, "fopid-hil-run: %s is missing or not executable\n", p.c_str());
       return 2;

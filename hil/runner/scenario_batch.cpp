@@ -66,10 +66,14 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
     // Idle steps exist for silent plants; a long default keeps a slow guest from inserting one.
     if (!has_idle && !s.realtime) ctrl += " --idle-step-ms 2000";
     ctrl += " --quiet --stats \"$d/ctrl_stats.json\"";
-    const char* dump_start = opt.record_bus ? "candump -L \"$iface\" > \"$d/bus.log\" 2>\"$d/candump.err\" &\n"
-                                              "dump=$!\n"
-                                            : "";
-    const char* dump_stop = opt.record_bus ? "kill -INT $dump 2>/dev/null; wait $dump\n" : "";
+    std::string dump_start, dump_stop;
+    if (opt.bus_log != BatchOptions::BusLog::none) {
+      dump_start = opt.bus_log == BatchOptions::BusLog::candump
+                       ? std::string("candump -L \"$iface\" > \"$d/bus.log\" 2>\"$d/bus_log.err\" &\n")
+                       : sh_quote(opt.recorder_path) + " --iface \"$iface\" --out \"$d/bus.log\" 2>\"$d/bus_log.err\" &\n";
+      dump_start += "dump=$!\n";
+      dump_stop = "kill -INT $dump 2>/dev/null; wait $dump; echo $? > \"$d/bus_log.rc\"\n";
+    }
     script += fmt::format(
         "d={d}\n"
         "{dump_start}"
@@ -116,6 +120,16 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
       failed += a["name"].get<std::string>();
     }
     const bool passed = m["passed"].get<bool>();
+    std::string bus_note;
+    if (opt.bus_log != BatchOptions::BusLog::none) {
+      std::string rc = read_all(d + "/bus_log.rc");
+      while (!rc.empty() && (rc.back() == '\n' || rc.back() == ' ')) rc.pop_back();
+      if (rc != "0") {
+        std::string why = read_all(d + "/bus_log.err");
+        if (const auto nl = why.find('\n'); nl != std::string::npos) why.resize(nl);
+        bus_note = fmt::format("  [bus.log incomplete: recorder exit {}{}{}]", rc.empty() ? "?" : rc, why.empty() ? "" : ": ", why);
+      }
+    }
     if (opt.plot) {
       std::string perr;
       if (!plot_trace(d, s.name, perr)) error += perr + "\n";
@@ -127,7 +141,7 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
     result.table += fmt::format("{:<30} {:>6} {:>10} {:>9} {:>9} {:>9} {:>6}  {}\n", s.name, passed ? "pass" : "FAIL",
                                 num("overshoot_pct", "{:.2f}"), num("rise_time_s", "{:.4f}"),
                                 num("settling_time_s", "{:.4f}"), num("iae", "{:.4f}"),
-                                m["frames"]["lost_total"].get<std::uint64_t>(), failed);
+                                m["frames"]["lost_total"].get<std::uint64_t>(), failed + bus_note);
     result.metrics.push_back(m);
     result.passed.push_back(passed);
     result.all_passed = result.all_passed && passed;

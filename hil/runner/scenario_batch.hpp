@@ -1,7 +1,7 @@
 #pragma once
-// Runs a batch of scenarios in one vcan sandbox (one UML boot serves them all): for each, candump
-// -L records the bus, fopid-ctrl runs the controller and fopid-hil-plant the plant; afterwards the
-// host draws the step plots and collects metrics.json.
+// Runs a batch of scenarios in one vcan sandbox (one UML boot serves them all): for each, a
+// recorder logs the whole bus, fopid-ctrl runs the controller and fopid-hil-plant the plant;
+// afterwards the host draws the step plots and collects metrics.json.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -18,9 +18,15 @@ struct BatchOptions {
   std::string sandbox_mode = "auto";
   int timeout_s = 600;
   bool plot = true;
-  // candump -L of the whole bus into <scenario>/bus.log. In a UML guest the extra reader costs
-  // a wake-up and two syscalls per frame (about a third of a lockstep run's wall time).
-  bool record_bus = true;
+  // Who records the whole bus into <scenario>/bus.log (candump -L format, kernel timestamps):
+  //   batched  fopid-bus-record, recvmmsg between short sleeps: a few system calls per batch
+  //   candump  can-utils' candump -L: a wake-up and two system calls per frame, which in a UML
+  //            guest takes a 10 s lockstep run from 4.3 s to 7.3 s of wall time
+  //   none     no bus.log (frames.log, the plant's view of every frame, stays)
+  // The recorder's exit code goes to <scenario>/bus_log.rc (fopid-bus-record: 3 = frames lost).
+  enum class BusLog { batched, candump, none };
+  BusLog bus_log = BusLog::batched;
+  std::string recorder_path;  // fopid-bus-record
 };
 
 struct BatchResult {

@@ -83,8 +83,8 @@ Timing:
   lockstep  one step per received AVR_Measurement; step time k * ts_s (simulated), so runs are
             deterministic; the command for measurement k is sent before measurement k+1 is read.
             With no measurement for --idle-step-ms of wall time one step is taken anyway, so a
-            silent plant ends in the measurement-timeout fault. Loop-time overruns are not checked
-            unless --overrun-budget-us is given.
+            silent plant ends in the measurement-timeout fault. There is no wall clock in a
+            step: the loop time reads 0 (St_LoopTimeMax too) and loop-time overruns cannot occur.
   realtime  clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME) on a grid of ts_s; SCHED_FIFO at
             --priority and mlockall when permitted, otherwise a warning; wake-up latency statistics
             (min, mean, p50, p99, max in us; missed releases) in the summary and in --stats.
@@ -169,7 +169,7 @@ int run(const Options& o, const lc::CoeffFile& file, fw::AppConfig cfg, std::vec
                          err.find("is not a CAN interface") != std::string::npos;
     return bad_arg ? 2 : 1;
   }
-  lc::LinuxHal hal(bus);
+  lc::LinuxHal hal(bus, o.mode == "realtime" ? lc::LinuxHal::Clock::monotonic : lc::LinuxHal::Clock::step);
   fw::ControlApp<Law> app(hal, cfg, designs.data(), static_cast<std::uint8_t>(designs.size()));
 
   struct sigaction sa {};
@@ -266,7 +266,7 @@ int main(int argc, char** argv) {
   cli.add_option("--idle-step-ms", o.idle_step_ms, "lockstep: step anyway after this much silence, ms (0: never)")
       ->check(CLI::Range(0, 60000));
   cli.add_option("--overrun-budget-us", o.overrun_budget_us,
-                 "loop time above this is an overrun fault (default: one period in realtime, off in lockstep)")
+                 "realtime: loop time above this is an overrun fault (default: one period)")
       ->check(CLI::Range(0L, 10000000L));
   cli.add_option("--priority", o.priority, "SCHED_FIFO priority in realtime mode")->check(CLI::Range(1, 99));
   cli.add_option("--stats", o.stats, "write the run summary as JSON to this file (atomically)");
@@ -279,6 +279,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     std::cerr << "fopid-ctrl: " << e.what() << "\nRun 'fopid-ctrl --help' for the options.\n";
+    return 2;
+  }
+  if (o.mode == "lockstep" && o.overrun_budget_us >= 0) {
+    std::cerr << "fopid-ctrl: --overrun-budget-us applies to --mode realtime only (a lockstep step has no wall clock)\n";
     return 2;
   }
   o.field_min_set = fmin->count() > 0;
@@ -321,8 +325,9 @@ int main(int argc, char** argv) {
   cfg.enabled_at_start = o.enable;
   cfg.initial_design = static_cast<std::uint8_t>(o.design);
   cfg.derivative_on = o.derivative == "measurement" ? fw::DerivativeOn::measurement : fw::DerivativeOn::error;
-  cfg.overrun_budget_us = o.overrun_budget_us >= 0 ? static_cast<std::uint32_t>(o.overrun_budget_us)
-                          : (o.mode == "realtime" ? cfg.period_us : 0u);
+  cfg.overrun_budget_us = o.mode == "lockstep"        ? 0u
+                          : o.overrun_budget_us >= 0 ? static_cast<std::uint32_t>(o.overrun_budget_us)
+                                                     : cfg.period_us;
   if (const char* bad = fw::first_invalid_field(cfg)) {
     std::cerr << "fopid-ctrl: invalid configuration: " << option_of(bad) << " (" << bad << ")\n";
     return 2;

@@ -1,7 +1,8 @@
 #pragma once
 // The two timing modes of the Linux controller.
 //   lockstep: one application step per received AVR_Measurement frame; the step time is
-//             simulated (k * Ts), so a SIL run is deterministic whatever the host's timing.
+//             simulated (k * Ts) and is also the HAL's clock (LinuxHal::Clock::step), so a SIL
+//             run is deterministic whatever the host's timing.
 //             When no measurement arrives for idle_step_ms of wall time, one step is taken
 //             anyway so that a silent plant still ends in the measurement-timeout fault.
 //   realtime: clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME) on a fixed grid of releases;
@@ -60,33 +61,31 @@ RunResult run_lockstep(SocketCan& bus, LinuxHal& hal, App& app, const RunLimits&
   RunResult r;
   std::uint64_t sim_us = 0;
   auto step = [&] {
+    hal.set_step_time_us(sim_us);
     app.step(sim_us);
     sim_us += lim.period_us;
     ++r.steps;
   };
   step();  // INIT before the first frame, so the first measurement is already processed
+  // One blocking receive per frame: a period costs the plant's two system calls and these two
+  // (receive, send of the command), which is what bounds a lockstep run's speed in UML.
+  const int wait_ms = lim.idle_step_ms > 0 ? lim.idle_step_ms : 1000;
   while (stop == 0 && !detail::done(lim, r.steps)) {
-    if (!bus.wait_readable(lim.idle_step_ms > 0 ? lim.idle_step_ms : 1000)) {
+    can::Frame f{};
+    const auto got = bus.read_wait(f, wait_ms);
+    if (got == SocketCan::Read::failed) {
+      r.bus_failed = true;
+      return r;
+    }
+    if (got == SocketCan::Read::empty) {
       if (stop == 0 && lim.idle_step_ms > 0) {
         ++r.idle_steps;
         step();
       }
       continue;
     }
-    can::Frame f{};
-    for (;;) {
-      const auto got = bus.read(f);
-      if (got == SocketCan::Read::failed) {
-        r.bus_failed = true;
-        return r;
-      }
-      if (got == SocketCan::Read::empty) break;
-      hal.push(f);
-      if (!f.error && !f.extended && f.id == can::avr::kMeasurement.id) {
-        step();
-        if (detail::done(lim, r.steps) || stop != 0) break;
-      }
-    }
+    hal.push(f);
+    if (!f.error && !f.extended && f.id == can::avr::kMeasurement.id) step();
   }
   return r;
 }

@@ -5,9 +5,9 @@
 #include <linux/can/raw.h>
 #include <net/if_arp.h>
 #include <net/if.h>
-#include <poll.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -65,7 +65,8 @@ bool interface_is_can(const std::string& name) {
 }
 
 int open_raw_socket(std::string& error) {
-  const int fd = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
+  // Blocking socket: read() and write() pass MSG_DONTWAIT, read_wait() blocks with SO_RCVTIMEO.
+  const int fd = ::socket(PF_CAN, SOCK_RAW | SOCK_CLOEXEC, CAN_RAW);
   if (fd >= 0) return fd;
   const int e = errno;
   if (e == EAFNOSUPPORT) {
@@ -84,6 +85,7 @@ SocketCan::~SocketCan() { close(); }
 void SocketCan::close() {
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
+  rcvtimeo_ms_ = -1;
 }
 
 bool SocketCan::open(const std::string& interface_name, const std::vector<struct can_filter>& filters,
@@ -129,7 +131,7 @@ bool SocketCan::open(const std::string& interface_name, const std::vector<struct
   return true;
 }
 
-SocketCan::Read SocketCan::read(can::Frame& out) {
+SocketCan::Read SocketCan::receive(can::Frame& out, int flags) {
   if (fd_ < 0) return Read::failed;
   struct can_frame k {};
   struct iovec iov {};
@@ -141,7 +143,7 @@ SocketCan::Read SocketCan::read(can::Frame& out) {
   msg.msg_iovlen = 1;
   msg.msg_control = control;
   msg.msg_controllen = sizeof control;
-  const ssize_t n = ::recvmsg(fd_, &msg, MSG_DONTWAIT);
+  const ssize_t n = ::recvmsg(fd_, &msg, flags);
   if (n < 0) {
     if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) return Read::empty;
     last_error_ = "recvmsg: " + errno_text(errno);
@@ -161,6 +163,24 @@ SocketCan::Read SocketCan::read(can::Frame& out) {
   return Read::frame;
 }
 
+SocketCan::Read SocketCan::read(can::Frame& out) { return receive(out, MSG_DONTWAIT); }
+
+SocketCan::Read SocketCan::read_wait(can::Frame& out, int timeout_ms) {
+  if (fd_ < 0) return Read::failed;
+  const int ms = timeout_ms < 1 ? 1 : timeout_ms;
+  if (ms != rcvtimeo_ms_) {
+    struct timeval tv {};
+    tv.tv_sec = static_cast<time_t>(ms / 1000);
+    tv.tv_usec = static_cast<suseconds_t>((ms % 1000) * 1000);
+    if (::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv) != 0) {
+      last_error_ = "setsockopt(SO_RCVTIMEO): " + errno_text(errno);
+      return Read::failed;
+    }
+    rcvtimeo_ms_ = ms;
+  }
+  return receive(out, 0);
+}
+
 bool SocketCan::write(const can::Frame& f) {
   if (fd_ < 0) return false;
   const struct can_frame k = to_kernel(f);
@@ -169,14 +189,6 @@ bool SocketCan::write(const can::Frame& f) {
   ++tx_failures_;
   if (n < 0 && errno != EAGAIN && errno != ENOBUFS) last_error_ = "send: " + errno_text(errno);
   return false;
-}
-
-bool SocketCan::wait_readable(int timeout_ms) const {
-  if (fd_ < 0) return false;
-  struct pollfd p {};
-  p.fd = fd_;
-  p.events = POLLIN;
-  return ::poll(&p, 1, timeout_ms) > 0 && (p.revents & POLLIN) != 0;
 }
 
 }  // namespace fopid::board::linux_can

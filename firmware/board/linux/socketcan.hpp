@@ -1,5 +1,6 @@
 #pragma once
-// SocketCAN raw socket on a named interface, non-blocking, for the Linux controller board.
+// SocketCAN raw socket on a named interface for the Linux controller board; reads either poll
+// (never block) or wait with a timeout.
 // - receive filters (CAN_RAW_FILTER) from the protocol tables
 // - error frames enabled (CAN_RAW_ERR_FILTER, all classes) and counted
 // - SO_RXQ_OVFL: the kernel's count of frames dropped because the socket queue was full
@@ -43,10 +44,12 @@ class SocketCan {
   enum class Read { frame, empty, failed };
   // One frame if one is queued; never blocks.
   Read read(can::Frame& out);
+  // One frame, waiting up to timeout_ms (at least 1) for it: empty on timeout or a signal.
+  // One system call per frame (recvmsg with SO_RCVTIMEO, set only when the timeout changes)
+  // where poll + read + read-until-empty take three: in a UML guest each one costs about 50 us.
+  Read read_wait(can::Frame& out, int timeout_ms);
   // Queues one frame; false when the kernel queue is full (ENOBUFS/EAGAIN) or on error.
   bool write(const can::Frame& f);
-  // Waits up to timeout_ms for a frame (poll); false on timeout or EINTR.
-  bool wait_readable(int timeout_ms) const;
 
   std::uint64_t frames_received() const { return frames_received_; }
   std::uint64_t error_frames() const { return error_frames_; }
@@ -55,7 +58,10 @@ class SocketCan {
   const std::string& last_error() const { return last_error_; }
 
  private:
+  Read receive(can::Frame& out, int flags);
+
   int fd_ = -1;
+  int rcvtimeo_ms_ = -1;
   std::uint64_t frames_received_ = 0;
   std::uint64_t error_frames_ = 0;
   std::uint32_t rx_dropped_ = 0;

@@ -64,7 +64,7 @@ gtest_discover_tests(test_sil_prediction PROPERTIES LABELS sil FIXTURES_REQUIRED
 file(GLOB _robust_scenarios "${_scen}/robustness/*.json")
 list(SORT _robust_scenarios)
 add_test(NAME sil_robustness_over_vcan
-  COMMAND fopid-hil-run --out "${_sil}/robust-runs" --coeffs-dir "${_sil}/coeffs" --no-plot --no-bus-log
+  COMMAND fopid-hil-run --out "${_sil}/robust-runs" --coeffs-dir "${_sil}/coeffs" --no-plot --bus-log none
           ${_robust_scenarios})
 set_tests_properties(sil_robustness_over_vcan PROPERTIES LABELS sil TIMEOUT 900
   FIXTURES_REQUIRED sil_coeffs FIXTURES_SETUP sil_robust_runs)

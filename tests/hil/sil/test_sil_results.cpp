@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "hil/can/candump_log.hpp"
@@ -79,11 +80,14 @@ TEST(SilOverVcan, EveryScenarioPassedItsAssertions) {
   for (const auto& s : summary) EXPECT_TRUE(s["passed"].get<bool>()) << s.dump();
 }
 
-TEST(SilOverVcan, BusLogsAreCandumpCompatible) {
-  // bus.log is written by candump -L itself; frames.log by the harness: both must parse and hold
-  // the same number of measurement frames.
+TEST(SilOverVcan, BusLogsAreCandumpCompatibleAndComplete) {
+  // bus.log is written by fopid-bus-record from its own socket (kernel timestamps), frames.log by
+  // the plant: both must parse, and the recorder must have seen every frame the plant sent or
+  // received, and no other but the controller's first. The flood scenario puts ten foreign
+  // frames a period on the bus on top.
   for (const char* name : {"b1_step", "fault_flood"}) {
-    std::size_t meas[2] = {0, 0};
+    std::map<std::uint32_t, std::size_t> per_id[2];
+    std::size_t total[2] = {0, 0};
     int i = 0;
     for (const char* file : {"bus.log", "frames.log"}) {
       std::istringstream in(read_text(kSil + "/runs/" + name + "/" + file));
@@ -91,13 +95,22 @@ TEST(SilOverVcan, BusLogsAreCandumpCompatible) {
       while (std::getline(in, line)) {
         auto f = fopid::hil::parse_candump_line(line, error);
         ASSERT_TRUE(f.has_value()) << file << ": " << error << ": " << line;
-        if (!f->frame.error && f->frame.id == 0x100) ++meas[i];
+        ++per_id[i][f->frame.error ? 0x20000000u | f->frame.id : f->frame.id];
+        ++total[i];
       }
       ++i;
     }
-    EXPECT_GT(meas[0], 1000u) << name;
-    // candump in a UML guest may lose frames (slow reader): never more than the plant sent.
-    EXPECT_LE(meas[0], meas[1]) << name;
+    EXPECT_EQ(read_text(kSil + "/runs/" + name + "/bus_log.rc"), "0\n") << name << ": " << read_text(kSil + "/runs/" + name + "/bus_log.err");
+    EXPECT_GT(per_id[0][0x100], 1000u) << name;
+    // The controller's INIT step answers nobody and runs before the plant starts listening:
+    // its command, status and status2 frames are on the bus, not in the plant's view.
+    for (const std::uint32_t own : {0x110u, 0x140u, 0x141u}) {
+      EXPECT_EQ(per_id[0][own], per_id[1][own] + 1) << name << " id " << own;
+      per_id[0].erase(own);
+      per_id[1].erase(own);
+    }
+    EXPECT_EQ(total[0], total[1] + 3) << name;
+    EXPECT_EQ(per_id[0], per_id[1]) << name;
   }
 }
 

@@ -45,4 +45,19 @@ TEST(LinuxHal, ClockIsMonotonicMicroseconds) {
   EXPECT_EQ(hal.kicks(), 1u);
 }
 
+TEST(LinuxHal, StepClockIsTheRunnersTimeNotTheWallClock) {
+  SocketCan bus;
+  LinuxHal hal(bus, LinuxHal::Clock::step);
+  EXPECT_EQ(hal.now_us(), 0u);
+  hal.set_step_time_us(123000);
+  // However long the machine takes between two reads, the step clock does not move: a lockstep
+  // step's loop time is exactly 0.
+  const std::uint64_t a = hal.now_us();
+  const std::uint64_t wall0 = monotonic_us();
+  while (monotonic_us() - wall0 < 2000) {
+  }
+  EXPECT_EQ(hal.now_us(), a);
+  EXPECT_EQ(a, 123000u);
+}
+
 }  // namespace

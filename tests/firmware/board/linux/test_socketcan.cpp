@@ -79,7 +79,7 @@ TEST(SocketCan, ClosedSocketNeverBlocksOrPretends) {
   fopid::can::Frame f{};
   EXPECT_EQ(bus.read(f), SocketCan::Read::failed);
   EXPECT_FALSE(bus.write(f));
-  EXPECT_FALSE(bus.wait_readable(0));
+  EXPECT_EQ(bus.read_wait(f, 50), SocketCan::Read::failed);
 }
 
 TEST(SocketCan, FrameConversionBothWays) {
