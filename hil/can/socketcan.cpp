@@ -135,8 +135,9 @@ RxResult SocketCan::receive(can::Frame& out, std::int64_t timeout_us, std::strin
   // guest is a ptrace round trip of the host, and lockstep spends most of its time in them. The
   // timeout is set only when its millisecond value changes (receive_until's deadline keeps it
   // nearly constant). Rounded up to whole milliseconds as poll did, at least 1 ms.
+  // timeout_us == 0 reads only what is queued (MSG_DONTWAIT), leaving SO_RCVTIMEO alone.
   const std::int64_t timeout_ms = timeout_us < 0 ? 0 : std::max<std::int64_t>(1, (timeout_us + 999) / 1000);
-  if (timeout_ms != rcvtimeo_ms_) {
+  if (timeout_us != 0 && timeout_ms != rcvtimeo_ms_) {
     timeval tv{};
     tv.tv_sec = static_cast<time_t>(timeout_ms / 1000);
     tv.tv_usec = static_cast<suseconds_t>((timeout_ms % 1000) * 1000);
@@ -157,7 +158,7 @@ RxResult SocketCan::receive(can::Frame& out, std::int64_t timeout_us, std::strin
   ssize_t n = -1;
   do {
     msg.msg_controllen = sizeof control;
-    n = ::recvmsg(fd_, &msg, 0);
+    n = ::recvmsg(fd_, &msg, timeout_us == 0 ? MSG_DONTWAIT : 0);
   } while (n < 0 && errno == EINTR);
   if (n < 0) {
     if (errno == EAGAIN || errno == EWOULDBLOCK) return RxResult::timeout;

@@ -33,7 +33,7 @@ class SocketCan {
   // Writes one frame (error frames are written with CAN_ERR_FLAG, which vcan forwards).
   bool send(const can::Frame& frame, std::string& error);
 
-  // Waits up to `timeout_us` (negative: forever) for one frame. `rx_time_us` is the kernel's
+  // Waits up to `timeout_us` (negative: forever, 0: only a frame queued now) for one frame. `rx_time_us` is the kernel's
   // receive timestamp (CLOCK_REALTIME, microseconds) when available.
   RxResult receive(can::Frame& out, std::int64_t timeout_us, std::string& error,
                    std::uint64_t* rx_time_us = nullptr);

@@ -12,8 +12,9 @@ namespace fopid::hil {
 class Bus {
  public:
   virtual bool send(const can::Frame& frame, std::string& error) = 0;
-  // Waits up to timeout_us (0: poll) for one frame.
-  virtual RxResult receive(can::Frame& out, std::int64_t timeout_us, std::string& error) = 0;
+  // Waits up to timeout_us (0: only what is queued now) for one frame. `rx_time_us`, when the bus
+  // has one, gets the kernel's receive time (CLOCK_REALTIME); 0 when it has none.
+  virtual RxResult receive(can::Frame& out, std::int64_t timeout_us, std::string& error, std::uint64_t* rx_time_us) = 0;
   virtual std::uint32_t kernel_drops() const = 0;
 
  protected:
@@ -27,8 +28,8 @@ class SocketCanBus final : public Bus {
  public:
   explicit SocketCanBus(SocketCan& sock) : sock_(sock) {}
   bool send(const can::Frame& frame, std::string& error) override { return sock_.send(frame, error); }
-  RxResult receive(can::Frame& out, std::int64_t timeout_us, std::string& error) override {
-    return sock_.receive(out, timeout_us, error);
+  RxResult receive(can::Frame& out, std::int64_t timeout_us, std::string& error, std::uint64_t* rx_time_us) override {
+    return sock_.receive(out, timeout_us, error, rx_time_us);
   }
   std::uint32_t kernel_drops() const override { return sock_.kernel_drops(); }
 

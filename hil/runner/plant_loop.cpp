@@ -53,7 +53,9 @@ class Session {
   std::uint64_t sim_us(std::int64_t k) const {
     return static_cast<std::uint64_t>(std::llround(static_cast<double>(k) * s_.ts_s * 1e6));
   }
-  std::uint64_t stamp(std::int64_t k) const { return s_.realtime ? wall_us() : sim_us(k); }
+  // Frame-log times: simulated in lockstep; in realtime the period's start for sent frames (one
+  // clock read a period) and the kernel's receive timestamp for received ones.
+  std::uint64_t stamp(std::int64_t k) const { return s_.realtime ? period_wall_us_ : sim_us(k); }
 
   bool send(const can::Frame& f, std::int64_t k) {
     std::string err;
@@ -80,8 +82,8 @@ class Session {
   }
 
   // Returns true for an AVR_FieldCommand (valid or not).
-  bool handle_rx(const can::Frame& f, std::int64_t k) {
-    r_.frames.push_back(LoggedFrame{stamp(k), opt_.iface, f});
+  bool handle_rx(const can::Frame& f, std::int64_t k, std::uint64_t rx_wall_us) {
+    r_.frames.push_back(LoggedFrame{s_.realtime && rx_wall_us != 0 ? rx_wall_us : stamp(k), opt_.iface, f});
     if (f.error || f.extended) return false;
     auto& c = r_.ctrl;
     if (f.id == avr::kFieldCommand.id) {
@@ -143,12 +145,13 @@ class Session {
       if (left_us <= 0) break;
       can::Frame f;
       std::string err;
-      const RxResult rr = bus_.receive(f, left_us, err);
+      std::uint64_t rx_us = 0;
+      const RxResult rr = bus_.receive(f, left_us, err, &rx_us);
       if (rr == RxResult::error) {
         fail(err);
         break;
       }
-      if (rr == RxResult::frame && handle_rx(f, k)) ++got;
+      if (rr == RxResult::frame && handle_rx(f, k, rx_us)) ++got;
     }
     return got;
   }
@@ -166,13 +169,13 @@ class Session {
     while (got < commands) {
       can::Frame f;
       std::string err;
-      const RxResult rr = bus_.receive(f, timeout_us, err);
+      const RxResult rr = bus_.receive(f, timeout_us, err, nullptr);
       if (rr == RxResult::error) {
         fail(err);
         break;
       }
       if (rr == RxResult::timeout) break;
-      if (handle_rx(f, k)) {
+      if (handle_rx(f, k, 0)) {
         ++got;
         continue;
       }
@@ -188,16 +191,19 @@ class Session {
 
   void listen_for(std::int64_t wait_us, std::int64_t k) { receive_until(mono_ns() + wait_us * 1000, k); }
 
+  // Handles the frames queued now, without waiting (a realtime controller sends every period,
+  // so waiting for silence would never end).
   void drain(std::int64_t k) {
     for (;;) {
       can::Frame f;
       std::string err;
-      const RxResult rr = bus_.receive(f, 0, err);
+      std::uint64_t rx_us = 0;
+      const RxResult rr = bus_.receive(f, 0, err, &rx_us);
       if (rr != RxResult::frame) {
         if (rr == RxResult::error) fail(err);
         return;
       }
-      handle_rx(f, k);
+      handle_rx(f, k, rx_us);
     }
   }
 
@@ -335,6 +341,7 @@ class Session {
     auto to_ns = [](const timespec& ts) { return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec; };
     for (std::int64_t k = 0; k < n && r_.ok; ++k) {
       clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+      period_wall_us_ = wall_us();
       const std::int64_t lateness = mono_ns() - to_ns(next);
       late_us.push_back(static_cast<double>(lateness) / 1000.0);
       if (lateness > period_ns) ++r_.jitter.missed_deadlines;
@@ -348,6 +355,9 @@ class Session {
       std::int64_t next_ns = to_ns(next) + period_ns;
       next.tv_sec = static_cast<time_t>(next_ns / 1000000000);
       next.tv_nsec = static_cast<long>(next_ns % 1000000000);
+      // A late period has no time left to wait, but what is queued is read all the same: a plant
+      // that falls behind must not let its receive queue overflow.
+      drain(k);
       receive_until(next_ns, k);
       advance(k, u);
     }
@@ -361,6 +371,7 @@ class Session {
     }
   }
 
+  std::uint64_t period_wall_us_ = 0;
   const Scenario& s_;
   Bus& bus_;
   PlantLoopOptions opt_;

@@ -46,7 +46,8 @@ class ProportionalPeer final : public fopid::hil::Bus {
     return true;
   }
 
-  RxResult receive(Frame& out, std::int64_t, std::string&) override {
+  RxResult receive(Frame& out, std::int64_t, std::string&, std::uint64_t* rx_time_us) override {
+    if (rx_time_us != nullptr) *rx_time_us = 0;
     if (queue_.empty()) return RxResult::timeout;
     out = queue_.front();
     queue_.pop_front();
