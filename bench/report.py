@@ -124,7 +124,10 @@ def main():
                           f"{p['min']} / {p['median']} / {p['max']} (min / median / max) |")
     for b in sil["benchmarks"]:
         c = b.get("counters", {})
-        variant = ", no whole-bus candump" if "NoBusLog" in b.get("name", "") else ", with whole-bus candump"
+        name = b.get("name", "")
+        variant = (", no bus log" if "NoBusLog" in name
+                   else ", whole bus logged by candump -L" if "Candump" in name
+                   else ", whole bus logged by fopid-bus-record")
         if "error" in b:
             md.append(f"| SIL 10 s lockstep incl. sandbox boot{variant} (`bench_sil_lockstep`) | error: {b['error']} |")
         else:
