@@ -29,7 +29,23 @@ fopid_warnings(test_sil_results)
 target_link_libraries(test_sil_results PRIVATE GTest::gtest_main fopid_hil_runner fopid_hil_test_support)
 target_compile_definitions(test_sil_results PRIVATE FOPID_SOURCE_DIR="${FOPID_SOURCE_ROOT}"
   FOPID_BINARY_DIR="${CMAKE_BINARY_DIR}" FOPID_SIL_DIR="${_sil}")
-gtest_discover_tests(test_sil_results PROPERTIES LABELS sil FIXTURES_REQUIRED "sil_results;sil_coeffs"
+gtest_discover_tests(test_sil_results PROPERTIES LABELS sil FIXTURES_REQUIRED sil_results
+  DISCOVERY_TIMEOUT 60)
+
+# Determinism: three of those scenarios again, in a second sandbox boot, must give the same bytes.
+add_test(NAME sil_repeat_over_vcan
+  COMMAND fopid-hil-run --out "${_sil}/repeat" --coeffs-dir "${_sil}/coeffs" --no-plot --bus-log none
+          "${_scen}/b1_step.json" "${_scen}/faults/loss.json" "${_scen}/faults/bad_crc.json")
+# It also requires the first run, so that requiring sil_repeat brings both (gtest_discover_tests
+# splits a list-valued FIXTURES_REQUIRED and keeps only its first entry).
+set_tests_properties(sil_repeat_over_vcan PROPERTIES LABELS sil TIMEOUT 600
+  FIXTURES_REQUIRED "sil_coeffs;sil_results" FIXTURES_SETUP sil_repeat)
+add_executable(test_sil_determinism test_sil_determinism.cpp)
+fopid_warnings(test_sil_determinism)
+target_link_libraries(test_sil_determinism PRIVATE GTest::gtest_main fopid_hil_runner fopid_hil_test_support
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(test_sil_determinism PRIVATE FOPID_SIL_DIR="${_sil}")
+gtest_discover_tests(test_sil_determinism PROPERTIES LABELS sil FIXTURES_REQUIRED sil_repeat
   DISCOVERY_TIMEOUT 60)
 
 # The same runs against the design core's in-process simulation (fopid-tune simulate).
@@ -39,7 +55,7 @@ target_link_libraries(test_sil_vs_design_core PRIVATE GTest::gtest_main fopid_hi
 target_compile_definitions(test_sil_vs_design_core PRIVATE FOPID_SOURCE_DIR="${FOPID_SOURCE_ROOT}"
   FOPID_BINARY_DIR="${CMAKE_BINARY_DIR}" FOPID_SIL_DIR="${_sil}")
 add_dependencies(test_sil_vs_design_core fopid-tune)
-gtest_discover_tests(test_sil_vs_design_core PROPERTIES LABELS sil FIXTURES_REQUIRED "sil_results;sil_coeffs"
+gtest_discover_tests(test_sil_vs_design_core PROPERTIES LABELS sil FIXTURES_REQUIRED sil_results
   DISCOVERY_TIMEOUT 60)
 
 # One LSB of the measured voltage against the command: the DBC scaling must not let the FOPID
@@ -79,7 +95,7 @@ fopid_warnings(test_sil_robustness)
 target_link_libraries(test_sil_robustness PRIVATE GTest::gtest_main fopid_hil_runner fopid_hil_test_support)
 target_compile_definitions(test_sil_robustness PRIVATE FOPID_SOURCE_DIR="${FOPID_SOURCE_ROOT}"
   FOPID_SIL_DIR="${_sil}")
-gtest_discover_tests(test_sil_robustness PROPERTIES LABELS sil FIXTURES_REQUIRED "sil_robustness;sil_coeffs"
+gtest_discover_tests(test_sil_robustness PROPERTIES LABELS sil FIXTURES_REQUIRED sil_robustness
   DISCOVERY_TIMEOUT 60)
 
 # cansend / canplayer / candump -L against fopid-ctrl in its own sandbox.
