@@ -128,4 +128,4 @@ for name, scen, label in (("avr_design", "demo_step", "deployed-front pick"), ("
 PY
 echo
 echo "plots: $out/fronts.png  $out/sil/demo_step/step.png  $out/sil/ideal_step/step.png"
-echo "logs:  $out/sil/demo_step/trace.csv  $out/sil/demo_step/bus.log (candump -L)"
+echo "logs:  $out/sil/demo_step/trace.csv  $out/sil/demo_step/bus.log (candump -L format, whole bus)"
