@@ -24,16 +24,7 @@ int BatchReader::read(std::vector<LoggedFrame>& out, int wait_ms, std::string& e
   int flags = MSG_DONTWAIT;
   if (wait_ms >= 0) {
     const int ms = wait_ms < 1 ? 1 : wait_ms;
-    if (ms != rcvtimeo_ms_) {
-      timeval tv{};
-      tv.tv_sec = static_cast<time_t>(ms / 1000);
-      tv.tv_usec = static_cast<suseconds_t>((ms % 1000) * 1000);
-      if (::setsockopt(sock_.fd(), SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv) != 0) {
-        error = std::string("SO_RCVTIMEO on CAN socket failed: ") + std::strerror(errno);
-        return -1;
-      }
-      rcvtimeo_ms_ = ms;
-    }
+    if (!sock_.set_receive_timeout_ms(ms, error)) return -1;
     // Blocks (up to SO_RCVTIMEO) for the first frame only, then takes what is queued.
     flags = MSG_WAITFORONE;
   }

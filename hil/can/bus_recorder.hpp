@@ -36,7 +36,6 @@ class BatchReader {
  private:
   SocketCan& sock_;
   std::string iface_;
-  int rcvtimeo_ms_ = -1;
   std::uint32_t drops_ = 0;
 };
 

@@ -129,6 +129,19 @@ bool SocketCan::send(const can::Frame& frame, std::string& error) {
   return true;
 }
 
+bool SocketCan::set_receive_timeout_ms(std::int64_t timeout_ms, std::string& error) {
+  if (timeout_ms == rcvtimeo_ms_) return true;
+  timeval tv{};
+  tv.tv_sec = static_cast<time_t>(timeout_ms / 1000);
+  tv.tv_usec = static_cast<suseconds_t>((timeout_ms % 1000) * 1000);
+  if (::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv) != 0) {
+    error = "SO_RCVTIMEO on CAN socket failed: " + errno_text(errno);
+    return false;
+  }
+  rcvtimeo_ms_ = timeout_ms;
+  return true;
+}
+
 RxResult SocketCan::receive(can::Frame& out, std::int64_t timeout_us, std::string& error,
                             std::uint64_t* rx_time_us) {
   // One blocking recvmsg with SO_RCVTIMEO instead of poll + recvmsg: every syscall of a UML
@@ -137,16 +150,7 @@ RxResult SocketCan::receive(can::Frame& out, std::int64_t timeout_us, std::strin
   // nearly constant). Rounded up to whole milliseconds as poll did, at least 1 ms.
   // timeout_us == 0 reads only what is queued (MSG_DONTWAIT), leaving SO_RCVTIMEO alone.
   const std::int64_t timeout_ms = timeout_us < 0 ? 0 : std::max<std::int64_t>(1, (timeout_us + 999) / 1000);
-  if (timeout_us != 0 && timeout_ms != rcvtimeo_ms_) {
-    timeval tv{};
-    tv.tv_sec = static_cast<time_t>(timeout_ms / 1000);
-    tv.tv_usec = static_cast<suseconds_t>((timeout_ms % 1000) * 1000);
-    if (::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv) != 0) {
-      error = "SO_RCVTIMEO on CAN socket failed: " + errno_text(errno);
-      return RxResult::error;
-    }
-    rcvtimeo_ms_ = timeout_ms;
-  }
+  if (timeout_us != 0 && !set_receive_timeout_ms(timeout_ms, error)) return RxResult::error;
   can_frame raw{};
   iovec iov{&raw, sizeof raw};
   alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timeval)) + CMSG_SPACE(sizeof(std::uint32_t))];

@@ -38,6 +38,10 @@ class SocketCan {
   RxResult receive(can::Frame& out, std::int64_t timeout_us, std::string& error,
                    std::uint64_t* rx_time_us = nullptr);
 
+  // Sets SO_RCVTIMEO (0: block forever) unless it already has this value: the hot loops call it
+  // every receive, and in a UML guest a setsockopt is a 50 us system call.
+  bool set_receive_timeout_ms(std::int64_t timeout_ms, std::string& error);
+
   // Frames the kernel dropped because this socket's receive queue was full.
   std::uint32_t kernel_drops() const { return drops_; }
 

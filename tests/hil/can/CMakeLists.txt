@@ -1,1 +1,5 @@
 fopid_add_gtest(test_candump_log unit test_candump_log.cpp LIBS fopid_hil_can)
+fopid_add_gtest(test_bus_record_cli cli test_bus_record_cli.cpp LIBS fopid_hil_test_support)
+add_dependencies(test_bus_record_cli fopid-bus-record)
+fopid_add_gtest(test_bus_record_vcan sil test_bus_record_vcan.cpp LIBS fopid_hil_can fopid_hil_test_support)
+add_dependencies(test_bus_record_vcan fopid-bus-record fopid-can-probe fopid-uml-init)
