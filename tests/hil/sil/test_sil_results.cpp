@@ -2,6 +2,8 @@
 // over vcan against the in-process reference, and the per-scenario verdicts.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -76,8 +78,30 @@ TEST(SilOverVcan, B2DerivativeOnMeasurementEqualsInProcessReference) {
 TEST(SilOverVcan, EveryScenarioPassedItsAssertions) {
   const auto summary = nlohmann::json::parse(read_text(kSil + "/runs/summary.json"), nullptr, false);
   ASSERT_TRUE(summary.is_array());
-  EXPECT_EQ(summary.size(), 16u);  // four steps and twelve fault classes
+  EXPECT_EQ(summary.size(), 17u);  // four steps, twelve fault classes, one realtime run
   for (const auto& s : summary) EXPECT_TRUE(s["passed"].get<bool>()) << s.dump();
+}
+
+TEST(SilOverVcan, RealtimeRunCompletesAndReportsItsJitter) {
+  // Real time is reported, never asserted (it depends on the machine; in a UML guest 1 kHz cannot
+  // be held). What must hold anyway: the run ends, the plant kept its schedule's count of periods,
+  // read every frame (no kernel drops) and recorded consistent lateness statistics.
+  const auto m = nlohmann::json::parse(read_text(kSil + "/runs/realtime_b2_1s/metrics.json"));
+  EXPECT_EQ(m["mode"], "realtime");
+  EXPECT_EQ(m["frames"]["measurement_sent"].get<int>(), 1000);
+  EXPECT_EQ(m["frames"]["kernel_drops"].get<int>(), 0);
+  EXPECT_GT(m["frames"]["commands_received"].get<int>(), 0);
+  const auto& rt = m["realtime"];
+  const double p50 = rt["plant_wakeup_late_p50_us"].get<double>();
+  const double p99 = rt["plant_wakeup_late_p99_us"].get<double>();
+  const double mx = rt["plant_wakeup_late_max_us"].get<double>();
+  EXPECT_GE(p50, 0.0);
+  EXPECT_LE(p50, p99);
+  EXPECT_LE(p99, mx);
+  EXPECT_LE(rt["missed_deadlines"].get<int>(), 1000);
+  const Trace tr = read_trace(kSil + "/runs/realtime_b2_1s/trace.csv");
+  EXPECT_EQ(tr.t.size(), 1000u);
+  for (double u : tr.cmd) EXPECT_LE(std::abs(u), 5.0);
 }
 
 TEST(SilOverVcan, BusLogsAreCandumpCompatibleAndComplete) {
