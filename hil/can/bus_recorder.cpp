@@ -10,16 +10,6 @@ namespace fopid::hil {
 
 BatchReader::BatchReader(SocketCan& sock, std::string iface) : sock_(sock), iface_(std::move(iface)) {}
 
-int BatchReader::enlarge_queue(int bytes) {
-  if (::setsockopt(sock_.fd(), SOL_SOCKET, SO_RCVBUFFORCE, &bytes, sizeof bytes) != 0) {
-    ::setsockopt(sock_.fd(), SOL_SOCKET, SO_RCVBUF, &bytes, sizeof bytes);
-  }
-  int granted = 0;
-  socklen_t len = sizeof granted;
-  ::getsockopt(sock_.fd(), SOL_SOCKET, SO_RCVBUF, &granted, &len);
-  return granted;
-}
-
 int BatchReader::read(std::vector<LoggedFrame>& out, int wait_ms, std::string& error) {
   int flags = MSG_DONTWAIT;
   if (wait_ms >= 0) {

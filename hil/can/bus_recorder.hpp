@@ -22,10 +22,6 @@ class BatchReader {
   // `sock` must be open; its SO_TIMESTAMP and SO_RXQ_OVFL options are what this reads.
   explicit BatchReader(SocketCan& sock, std::string iface);
 
-  // Asks for a receive queue of `bytes` (SO_RCVBUFFORCE when privileged, else SO_RCVBUF up to
-  // the system limit); returns the size the kernel granted.
-  int enlarge_queue(int bytes);
-
   // Appends up to kBatch frames to `out`. wait_ms < 0: return at once when nothing is queued;
   // otherwise wait up to wait_ms for the first frame. Returns the number of frames appended,
   // or -1 with `error` set.

@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   }
   fopid::hil::BatchReader reader(sock, iface);
   // 1 KiB is above a classic CAN frame's socket-buffer footprint, so this undercounts capacity.
-  const int queue_bytes = reader.enlarge_queue(8 << 20);
+  const int queue_bytes = sock.enlarge_receive_queue(8 << 20);
   const double capacity_frames = std::max(16.0, queue_bytes / 1024.0);
 
   const std::string tmp = out_path + ".tmp";

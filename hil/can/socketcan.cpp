@@ -129,6 +129,16 @@ bool SocketCan::send(const can::Frame& frame, std::string& error) {
   return true;
 }
 
+int SocketCan::enlarge_receive_queue(int bytes) {
+  if (::setsockopt(fd_, SOL_SOCKET, SO_RCVBUFFORCE, &bytes, sizeof bytes) != 0) {
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &bytes, sizeof bytes);
+  }
+  int granted = 0;
+  socklen_t len = sizeof granted;
+  ::getsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &granted, &len);
+  return granted;
+}
+
 bool SocketCan::set_receive_timeout_ms(std::int64_t timeout_ms, std::string& error) {
   if (timeout_ms == rcvtimeo_ms_) return true;
   timeval tv{};

@@ -42,6 +42,10 @@ class SocketCan {
   // every receive, and in a UML guest a setsockopt is a 50 us system call.
   bool set_receive_timeout_ms(std::int64_t timeout_ms, std::string& error);
 
+  // Asks for a receive queue of `bytes` (SO_RCVBUFFORCE when privileged, as root in the UML
+  // guest, else SO_RCVBUF up to the system limit); returns the size the kernel granted.
+  int enlarge_receive_queue(int bytes);
+
   // Frames the kernel dropped because this socket's receive queue was full.
   std::uint32_t kernel_drops() const { return drops_; }
 

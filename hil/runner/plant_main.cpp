@@ -46,6 +46,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fopid-hil-plant: %s\n", error.c_str());
     return 1;
   }
+  // A plant that falls behind (a loaded machine, real time in a UML guest) must not lose the
+  // controller's frames: 4 MiB holds seconds of this bus.
+  sock.enlarge_receive_queue(4 << 20);
   fopid::hil::SocketCanBus bus(sock);
   fopid::hil::PlantLoopOptions opt;
   opt.iface = iface;

@@ -142,14 +142,18 @@ SocketCan::Read SocketCan::receive(can::Frame& out, int flags) {
   msg.msg_iov = &iov;
   msg.msg_iovlen = 1;
   msg.msg_control = control;
-  msg.msg_controllen = sizeof control;
-  const ssize_t n = ::recvmsg(fd_, &msg, flags);
-  if (n < 0) {
-    if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) return Read::empty;
-    last_error_ = "recvmsg: " + errno_text(errno);
-    return Read::failed;
-  }
-  if (static_cast<std::size_t>(n) < sizeof k) return Read::empty;  // CAN FD or truncated: not ours
+  ssize_t n = 0;
+  do {
+    // A short read (truncated, not a classic frame) is skipped, not reported as "no frame": in
+    // lockstep "no frame" means silence and would cost an idle step.
+    msg.msg_controllen = sizeof control;
+    n = ::recvmsg(fd_, &msg, flags);
+    if (n < 0) {
+      if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) return Read::empty;
+      last_error_ = "recvmsg: " + errno_text(errno);
+      return Read::failed;
+    }
+  } while (static_cast<std::size_t>(n) < sizeof k);
   for (struct cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
     if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
       std::uint32_t dropped = 0;
