@@ -12,3 +12,10 @@ fopid_warnings(fopid_hil_sandbox)
 add_executable(fopid-uml-init guest_init_main.cpp)
 target_link_libraries(fopid-uml-init PRIVATE fopid_hil_sandbox CLI11::CLI11)
 fopid_warnings(fopid-uml-init)
+# PID 1 of the guest stays uninstrumented in sanitizer builds: ASan cannot reserve its shadow
+# memory in a UML process's address space (mmap of 0xdfff0001000 bytes fails with ENOMEM), and
+# a dead init panics the guest kernel.
+foreach(t fopid_hil_sandbox fopid-uml-init)
+  target_compile_options(${t} PRIVATE -fno-sanitize=all)
+  target_link_options(${t} PRIVATE -fno-sanitize=all)
+endforeach()
