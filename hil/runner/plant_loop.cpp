@@ -134,26 +134,29 @@ class Session {
     return false;
   }
 
-  // Handles received frames until the monotonic deadline, or until `commands` command frames have
-  // been handled. A receive timeout only re-checks the deadline: the bus rounds its waits, so a
+  // Handles received frames until the monotonic deadline, then what is still queued (a realtime
+  // plant that falls behind has no time left to wait, but must not let its receive queue
+  // overflow). A receive timeout only re-checks the deadline: the bus rounds its waits, so a
   // timeout can come back slightly before the deadline.
-  std::uint64_t receive_until(std::int64_t deadline_ns, std::int64_t k,
-                              std::uint64_t commands = std::numeric_limits<std::uint64_t>::max()) {
-    std::uint64_t got = 0;
-    while (got < commands) {
+  void receive_until(std::int64_t deadline_ns, std::int64_t k) {
+    bool queue_empty = false;  // the last receive timed out: nothing was queued a moment ago
+    for (;;) {
       const std::int64_t left_us = (deadline_ns - mono_ns()) / 1000;
-      if (left_us <= 0) break;
+      if (left_us <= 0) {
+        if (!queue_empty) drain(k);
+        return;
+      }
       can::Frame f;
       std::string err;
       std::uint64_t rx_us = 0;
       const RxResult rr = bus_.receive(f, left_us, err, &rx_us);
       if (rr == RxResult::error) {
         fail(err);
-        break;
+        return;
       }
-      if (rr == RxResult::frame && handle_rx(f, k, rx_us)) ++got;
+      queue_empty = rr == RxResult::timeout;
+      if (rr == RxResult::frame) handle_rx(f, k, rx_us);
     }
-    return got;
   }
 
   // Lockstep's wait for the controller's answers; returns how many commands arrived. It is the
@@ -355,9 +358,6 @@ class Session {
       std::int64_t next_ns = to_ns(next) + period_ns;
       next.tv_sec = static_cast<time_t>(next_ns / 1000000000);
       next.tv_nsec = static_cast<long>(next_ns % 1000000000);
-      // A late period has no time left to wait, but what is queued is read all the same: a plant
-      // that falls behind must not let its receive queue overflow.
-      drain(k);
       receive_until(next_ns, k);
       advance(k, u);
     }
