@@ -156,8 +156,8 @@ RxResult SocketCan::receive(can::Frame& out, std::int64_t timeout_us, std::strin
                             std::uint64_t* rx_time_us) {
   // One blocking recvmsg with SO_RCVTIMEO instead of poll + recvmsg: every syscall of a UML
   // guest is a ptrace round trip of the host, and lockstep spends most of its time in them. The
-  // timeout is set only when its millisecond value changes (receive_until's deadline keeps it
-  // nearly constant). Rounded up to whole milliseconds as poll did, at least 1 ms.
+  // timeout is rounded up to whole milliseconds (at least 1 ms) and set only when that value
+  // changes (set_receive_timeout_ms).
   // timeout_us == 0 reads only what is queued (MSG_DONTWAIT), leaving SO_RCVTIMEO alone.
   const std::int64_t timeout_ms = timeout_us < 0 ? 0 : std::max<std::int64_t>(1, (timeout_us + 999) / 1000);
   if (timeout_us != 0 && !set_receive_timeout_ms(timeout_ms, error)) return RxResult::error;

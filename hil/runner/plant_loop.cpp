@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "common/can/avr_codec.hpp"
 #include "common/can/avr_messages.hpp"
