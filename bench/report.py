@@ -127,7 +127,10 @@ def main():
         name = b.get("name", "")
         variant = (", no bus log" if "NoBusLog" in name
                    else ", whole bus logged by candump -L" if "Candump" in name
+                   else ", QEMU guest, whole bus logged by fopid-bus-record" if "Qemu" in name
                    else ", whole bus logged by fopid-bus-record")
+        if b.get("label"):
+            variant += f", {b['label']}"
         if "error" in b:
             md.append(f"| SIL 10 s lockstep incl. sandbox boot{variant} (`bench_sil_lockstep`) | error: {b['error']} |")
         else:

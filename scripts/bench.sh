@@ -12,7 +12,8 @@
 #                           step, float32/Q31, N = 2/5), bench_control_app (application step)
 #   QEMU                    fopid-bench-pil-counts: instructions per step, min/median/max, N = 2
 #                           and 5, float32 on mps2-an386 (M4F) and Q31 on mps2-an385 (M3)
-#   SIL                     bench_sil_lockstep: 10 s lockstep scenario incl. the UML boot, wall;
+#   SIL                     bench_sil_lockstep: 10 s lockstep scenario incl. the guest boot, wall,
+#                           default backend and QEMU;
 #                           bench/scenarios/realtime_b1_3s.json: 3 s in real time, plant wake-up
 #                           lateness p50/p99/max
 #   tune                    fopid-tune tune, paper size (200 x 150), wall, 1 and 2 threads

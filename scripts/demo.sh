@@ -68,7 +68,10 @@ echo "header: $out/ctrl/avr_design.h   (and avr_design.json, avr_design_q31.h, a
 step "build the controller: STM32F407 (float32) and STM32F103 (Q31) images with this design"
 for pair in "stm32f407:avr_design" "stm32f103:avr_design_q31"; do
   board=${pair%%:*}; name=${pair##*:}
+  # Release, as the fw-* presets build them: -O2 and no assertions (unoptimised, the F407 image
+  # is 30 % larger and its TIM2 handler needs 2.4 times the stack).
   cmake -S . -B "build/demo-$board" -DCMAKE_TOOLCHAIN_FILE="$root/toolchains/arm-none-eabi-gcc.cmake" \
+    -DCMAKE_BUILD_TYPE=Release -DFOPID_WERROR=ON \
     -DFOPID_TARGET_BOARD="$board" -DFOPID_FW_DESIGNS_HEADER="$out/ctrl/$name.h" >>"$log" 2>&1
   cmake --build "build/demo-$board" -j"$(nproc)" >>"$log" 2>&1 || { tail -40 "$log"; exit 1; }
   find "build/demo-$board" -name "*.elf" -newer "$out/ctrl/$name.h" -print | sed 's/^/image: /'
@@ -99,6 +102,7 @@ PY
 "$bin/fopid-hil-run" --out "$out/sil" --coeffs-dir "$out/ctrl" "$scen/demo_step.json" "$scen/ideal_step.json" \
   >>"$log" 2>&1 || { tail -40 "$log"; exit 1; }
 
+sed -n 's/^backend=/vcan sandbox backend: /p' "$out/sil/sandbox/timing.env" | tail -n 1
 step "summary"
 python3 - "$out" "$bin" <<'PY'
 import json, subprocess, sys, pathlib

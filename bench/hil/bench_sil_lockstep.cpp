@@ -1,5 +1,6 @@
 // Wall time of hil/scenarios/bench_b1_10s.json (10 s of simulated time at 1 kHz, lockstep) run by
-// fopid-hil-run, sandbox start-up (UML boot, CAN modules, vcan0) included. Goal: <= 8 s.
+// fopid-hil-run, sandbox start-up (guest boot, CAN modules, vcan0) included: through the default
+// backend (auto: UML where it boots) and through the QEMU guest. Goal: <= 6 s through QEMU/TCG.
 // Counters: boot_to_vcan_s (sandbox start to vcan up) and scenario_s (guest script time).
 #include <benchmark/benchmark.h>
 
@@ -11,13 +12,24 @@
 
 namespace {
 
+// backend= and qemu_accel= of timing.env: which guest ran it.
+std::string backend(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, name, accel;
+  while (std::getline(in, line)) {
+    if (line.rfind("backend=", 0) == 0) name = line.substr(8);
+    if (line.rfind("qemu_accel=", 0) == 0) accel = line.substr(11);
+  }
+  return accel.empty() ? name : name + " (" + accel + ")";
+}
+
 std::map<std::string, double> timing(const std::string& path) {
   std::map<std::string, double> t;
   std::ifstream in(path);
   std::string line;
   while (std::getline(in, line)) {
     const auto eq = line.find('=');
-    if (eq != std::string::npos) t[line.substr(0, eq)] = std::stod(line.substr(eq + 1));
+    if (eq != std::string::npos && line.rfind("t_", 0) == 0) t[line.substr(0, eq)] = std::stod(line.substr(eq + 1));
   }
   return t;
 }
@@ -42,6 +54,7 @@ void run_bench(benchmark::State& state, const char* extra_args) {
     boot += t["t_vcan_up"] - t["t_start"];
     scenario += t["t_script_end"] - t["t_vcan_up"];
   }
+  state.SetLabel("backend " + backend(work + "/run/sandbox/timing.env"));
   const auto n = static_cast<double>(state.iterations());
   state.counters["boot_to_vcan_s"] = boot / n;
   state.counters["scenario_s"] = scenario / n;
@@ -55,9 +68,13 @@ void BM_SilLockstep10sNoBusLog(benchmark::State& state) { run_bench(state, "--bu
 // The whole bus logged by can-utils' candump -L, which reads frame by frame.
 void BM_SilLockstep10sCandump(benchmark::State& state) { run_bench(state, "--bus-log candump"); }
 
+// The same as BM_SilLockstep10s through the QEMU guest (KVM where it is real, else TCG).
+void BM_SilLockstep10sQemu(benchmark::State& state) { run_bench(state, "--sandbox qemu"); }
+
 BENCHMARK(BM_SilLockstep10s)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_SilLockstep10sNoBusLog)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_SilLockstep10sCandump)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_SilLockstep10sQemu)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 

@@ -16,4 +16,4 @@ add_executable(fopid-hil-study study_main.cpp)
 target_link_libraries(fopid-hil-study PRIVATE fopid_hil_runner CLI11::CLI11)
 fopid_warnings(fopid-hil-study)
 # Started by fopid-hil-run: the bus recorder in every run, the guest init in UML sandboxes.
-add_dependencies(fopid-hil-run fopid-bus-record fopid-uml-init)
+add_dependencies(fopid-hil-run fopid-bus-record fopid-guest-init fopid-guest-initramfs fopid-xsave-probe)

@@ -1,6 +1,6 @@
 // fopid-hil-run: runs SIL scenarios of the AVR controller over a virtual CAN bus.
 //
-//   fopid-hil-run --out DIR [--ctrl PATH] [--coeffs-dir DIR] [--sandbox auto|host|uml] [--no-plot]
+//   fopid-hil-run --out DIR [--ctrl PATH] [--coeffs-dir DIR] [--sandbox auto|host|uml|qemu] [--no-plot]
 //                 [--bus-log batched|candump|none] SCENARIO.json...
 //
 // One sandbox serves all scenarios (a host vcan where the kernel has one and we may create it,
@@ -31,7 +31,9 @@ int main(int argc, char** argv) {
   app.add_option("--out", opt.out_dir, "results directory")->required();
   app.add_option("--ctrl", opt.ctrl_path, "fopid-ctrl executable (default: next to this program)");
   app.add_option("--coeffs-dir", coeffs_dir, "resolve relative controller.coeffs paths against this folder");
-  app.add_option("--sandbox", opt.sandbox_mode, "auto, host or uml")->check(CLI::IsMember({"auto", "host", "uml"}));
+  app.add_option("--sandbox", opt.sandbox_mode,
+                 "vcan sandbox backend: auto, host, uml or qemu (default: FOPID_SANDBOX_MODE, else auto)")
+      ->check(CLI::IsMember({"auto", "host", "uml", "qemu"}));
   app.add_option("--timeout", opt.timeout_s, "sandbox time limit, seconds")->check(CLI::Range(1, 36000));
   app.add_flag("--no-plot", no_plot, "skip the gnuplot step plots");
   std::string bus_log = "batched";

@@ -89,7 +89,9 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
   }
   const std::string script_path = opt.out_dir + "/guest.sh";
   if (!write_file_atomically(script_path, script, error)) return false;
-  const std::string cmd = sh_quote(opt.sandbox_path) + " --mode " + opt.sandbox_mode + " --timeout " +
+  // No --mode unless one was asked for: the sandbox then follows FOPID_SANDBOX_MODE, else auto.
+  const std::string mode = opt.sandbox_mode.empty() ? std::string() : " --mode " + opt.sandbox_mode;
+  const std::string cmd = sh_quote(opt.sandbox_path) + mode + " --timeout " +
                           std::to_string(opt.timeout_s) + " --results " + sh_quote(opt.out_dir) + " " +
                           sh_quote(script_path) + " >&2";
   const int status = std::system(cmd.c_str());

@@ -15,7 +15,7 @@ struct BatchOptions {
   std::string ctrl_path;     // fopid-ctrl
   std::string plant_path;    // fopid-hil-plant
   std::string sandbox_path;  // fopid-vcan-sandbox
-  std::string sandbox_mode = "auto";
+  std::string sandbox_mode;  // auto, host, uml, qemu; empty: the sandbox's default
   int timeout_s = 600;
   bool plot = true;
   // Who records the whole bus into <scenario>/bus.log (candump -L format, kernel timestamps):

@@ -1,15 +1,20 @@
-// fopid-uml-init: PID 1 of the sandbox's User-Mode Linux guest (started by the init script that
-// fopid-vcan-sandbox writes, which sets the environment and execs this).
+// fopid-guest-init: PID 1 of the sandbox's guest, User-Mode Linux or QEMU (started by the init
+// script that fopid-vcan-sandbox writes, which sets the environment and execs this; in QEMU the
+// initramfs's fopid-guest-boot has mounted the host's files and chrooted first).
 //
-//   fopid-uml-init --sandbox DIR --results DIR --script FILE --cwd DIR --iface vcan0
-//                  --module can.ko --module can-raw.ko ...
+//   fopid-guest-init --backend uml|qemu --sandbox DIR --results DIR --script FILE --cwd DIR
+//                    --iface vcan0 --module can.ko --module can-raw.ko ...
 //
-// Mounts /proc and /sys, loads the CAN modules, brings lo up, creates and raises the vcan
-// interface, runs `sh FILE` with FOPID_CAN_IFACE, FOPID_RESULTS_DIR and FOPID_SANDBOX=uml, and
-// powers the guest off. It does in one process what the shell did with nine (mount, 4 insmod,
-// 3 ip, date): a process start costs about 0.1 s in the guest, so this cuts 0.9 s to 0.1 s.
+// Mounts /proc and /sys (UML; fopid-guest-boot did it in QEMU), loads the CAN modules, brings lo
+// up, creates and raises the vcan interface, runs `sh FILE` with FOPID_CAN_IFACE,
+// FOPID_RESULTS_DIR and FOPID_SANDBOX set to the backend, and powers the guest off. It does in
+// one process what the shell did with nine (mount, 4 insmod, 3 ip, date): a process start costs
+// about 0.1 s in UML and 12 ms in QEMU under TCG.
 // The files in DIR are the sandbox's contract with the host side:
-//   timing.env       t_guest_init, t_vcan_up, t_script_end appended (seconds since the epoch)
+//   timing.env       t_guest_init, t_vcan_up, t_script_end appended (seconds since the epoch);
+//                    UML shares the host's clock, so it writes them itself. A QEMU guest's clock
+//                    starts from the emulated RTC (whole seconds): there each stamp is a console
+//                    line "fopid-sandbox-mark NAME" that the host times when it reads it.
 //   rc               the script's exit code, or 93 when provisioning failed
 //   guest-error.txt  why provisioning failed
 //   stdout.txt, stderr.txt  the script's output
@@ -36,12 +41,14 @@ namespace {
 constexpr int kProvisioningFailed = 93;
 
 struct Options {
-  std::string sandbox_dir, results_dir, script, cwd, iface = "vcan0";
+  std::string backend = "uml", sandbox_dir, results_dir, script, cwd, iface = "vcan0";
   std::vector<std::string> modules;
 };
 
-// PID 1 must never exit: the kernel would panic instead of powering off.
-[[noreturn]] void power_off() {
+// PID 1 must never exit: the kernel would panic instead of powering off. Started anywhere else
+// (by hand on a host, --help), it must never power the machine off.
+[[noreturn]] void power_off(int rc = 0) {
+  if (::getpid() != 1) std::exit(rc);
   ::sync();
   ::reboot(RB_POWER_OFF);
   for (;;) ::pause();
@@ -62,6 +69,11 @@ void write_file(const std::string& path, const std::string& text, bool append) {
 }
 
 void stamp(const Options& o, const char* name) {
+  if (o.backend == "qemu") {
+    std::printf("fopid-sandbox-mark %s\n", name);
+    std::fflush(stdout);
+    return;
+  }
   timespec ts{};
   ::clock_gettime(CLOCK_REALTIME, &ts);
   char line[64];
@@ -76,12 +88,14 @@ void stamp(const Options& o, const char* name) {
 }
 
 void provision(const Options& o) {
-  if (::mount("proc", "/proc", "proc", 0, nullptr) != 0) fail(o, std::string("mount /proc failed in the UML guest: ") + std::strerror(errno));
-  if (::mount("sys", "/sys", "sysfs", 0, nullptr) != 0) fail(o, std::string("mount /sys failed in the UML guest: ") + std::strerror(errno));
-  // Fresh tmpfs mounts keep the guest's /dev/shm and /run away from the host's (hostfs root).
-  // Best effort: a host without these directories still gets a working sandbox.
-  ::mount("tmpfs", "/dev/shm", "tmpfs", 0, nullptr);
-  ::mount("tmpfs", "/run", "tmpfs", 0, nullptr);
+  if (o.backend == "uml") {
+    if (::mount("proc", "/proc", "proc", 0, nullptr) != 0) fail(o, std::string("mount /proc failed in the UML guest: ") + std::strerror(errno));
+    if (::mount("sys", "/sys", "sysfs", 0, nullptr) != 0) fail(o, std::string("mount /sys failed in the UML guest: ") + std::strerror(errno));
+    // Fresh tmpfs mounts keep the guest's /dev/shm and /run away from the host's (hostfs root).
+    // Best effort: a host without these directories still gets a working sandbox.
+    ::mount("tmpfs", "/dev/shm", "tmpfs", 0, nullptr);
+    ::mount("tmpfs", "/run", "tmpfs", 0, nullptr);
+  }
   std::string error;
   for (const auto& m : o.modules) {
     if (!fopid::hil::sandbox::load_kernel_module(m, error)) fail(o, error);
@@ -98,7 +112,7 @@ int run_script(const Options& o) {
     if (::chdir(o.cwd.c_str()) != 0 && ::chdir(o.results_dir.c_str()) != 0) _exit(127);
     ::setenv("FOPID_CAN_IFACE", o.iface.c_str(), 1);
     ::setenv("FOPID_RESULTS_DIR", o.results_dir.c_str(), 1);
-    ::setenv("FOPID_SANDBOX", "uml", 1);
+    ::setenv("FOPID_SANDBOX", o.backend.c_str(), 1);
     const int in = ::open("/dev/null", O_RDONLY);
     const int out = ::open((o.sandbox_dir + "/stdout.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int err = ::open((o.sandbox_dir + "/stderr.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -120,7 +134,8 @@ int run_script(const Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"fopid-uml-init: init of the fopid-vcan-sandbox UML guest"};
+  CLI::App app{"fopid-guest-init: PID 1 of the fopid-vcan-sandbox guest (UML or QEMU)"};
+  app.add_option("--backend", o.backend, "uml or qemu")->check(CLI::IsMember({"uml", "qemu"}));
   app.add_option("--sandbox", o.sandbox_dir, "sandbox directory (timing.env, rc, script output)")->required();
   app.add_option("--results", o.results_dir, "results directory given to the script")->required();
   app.add_option("--script", o.script, "POSIX sh script to run")->required();
@@ -131,8 +146,12 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // Only fopid-vcan-sandbox starts this; the host side reports the missing rc file.
-    app.exit(e);
-    power_off();
+    power_off(app.exit(e));
+  }
+  if (::getpid() != 1) {
+    // It loads kernel modules and creates links: on a host that would change the host.
+    std::fprintf(stderr, "fopid-guest-init: error: runs only as PID 1 of the fopid-vcan-sandbox guest\n");
+    return 2;
   }
   stamp(o, "t_guest_init");
   provision(o);

@@ -1,6 +1,9 @@
 // The sandbox gives scripts a working vcan: frames sent by can-utils and by the harness's own
 // SocketCAN code are recorded by candump -L inside it, and the host checks the logs afterwards.
+#include <cpuid.h>
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include <filesystem>
 #include <fstream>
@@ -37,13 +40,22 @@ std::vector<LoggedFrame> parse_log(const std::string& path) {
   return frames;
 }
 
-std::map<std::string, double> read_timing(const std::string& path) {
-  std::map<std::string, double> t;
+// timing.env: t_* are seconds since the epoch; backend=, qemu_accel=, passed_over_*= are words.
+std::map<std::string, std::string> read_env(const std::string& path) {
+  std::map<std::string, std::string> t;
   std::istringstream in(read_text(path));
   std::string line;
   while (std::getline(in, line)) {
     const auto eq = line.find('=');
-    if (eq != std::string::npos) t[line.substr(0, eq)] = std::stod(line.substr(eq + 1));
+    if (eq != std::string::npos) t[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+  return t;
+}
+
+std::map<std::string, double> read_timing(const std::string& path) {
+  std::map<std::string, double> t;
+  for (const auto& [k, v] : read_env(path)) {
+    if (k.rfind("t_", 0) == 0) t[k] = std::stod(v);
   }
   return t;
 }
@@ -132,7 +144,160 @@ TEST(VcanSandbox, KernelThatDoesNotBootIsAClearFailure) {
   EXPECT_NE(r.err.find("UML guest did not boot"), std::string::npos) << r.err;
 }
 
-TEST(VcanSandbox, ModuleTheGuestKernelRejectsIsAClearFailure) {
+// The XSAVE probe, against an independent computation of the same size: the end of the highest
+// state component the OS enabled in XCR0 (CPUID 0xD sub-leaf i: EAX size, EBX offset), and at
+// least the legacy area plus the XSAVE header (512 + 64 bytes).
+TEST(VcanSandbox, XsaveProbeReportsTheEnabledStateSize) {
+  const auto r = run_command("'" + kBin + "/fopid-xsave-probe' --max-bytes 1000000", kBin);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const unsigned long reported = std::stoul(r.out);
+  unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
+  __get_cpuid(1, &eax, &ebx, &ecx, &edx);
+  const bool osxsave = (ecx & bit_OSXSAVE) != 0;
+  if (!osxsave) {
+    EXPECT_EQ(reported, 0u);
+    return;
+  }
+  unsigned xcr0_lo = 0, xcr0_hi = 0;
+  __asm__ volatile("xgetbv" : "=a"(xcr0_lo), "=d"(xcr0_hi) : "c"(0));
+  const unsigned long long xcr0 = (static_cast<unsigned long long>(xcr0_hi) << 32) | xcr0_lo;
+  unsigned long expected = 512 + 64;
+  for (unsigned i = 2; i < 63; ++i) {
+    if (((xcr0 >> i) & 1u) == 0) continue;
+    __get_cpuid_count(0xD, i, &eax, &ebx, &ecx, &edx);
+    expected = std::max<unsigned long>(expected, static_cast<unsigned long>(ebx) + eax);
+  }
+  EXPECT_EQ(reported, expected);
+  // Over the limit: exit 1, same size printed; bad limit: exit 2.
+  const auto over = run_command("'" + kBin + "/fopid-xsave-probe' --max-bytes 0", kBin);
+  EXPECT_EQ(over.exit_code, 1);
+  EXPECT_EQ(std::stoul(over.out), expected);
+  const auto bad = run_command("'" + kBin + "/fopid-xsave-probe' --max-bytes -5", kBin);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(bad.out.empty());
+  EXPECT_NE(bad.err.find("--max-bytes"), std::string::npos) << bad.err;
+}
+
+// Where the probe says UML would panic (simulated with a limit of 0 bytes), auto goes on to
+// QEMU and says why it passed over each backend, on stderr and in timing.env.
+TEST(VcanSandbox, AutoPassesOverUmlWhenTheProbeSaysItWouldPanic) {
+  const std::string dir = fresh_results_dir("sandbox_auto_xsave");
+  write_text(dir + "/script.sh", "echo \"sandbox=$FOPID_SANDBOX\"\n");
+  const auto r = run_command("FOPID_UML_XSAVE_LIMIT=0 '" + kSandbox + "' --results '" + dir + "' '" + dir + "/script.sh'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto env = read_env(dir + "/sandbox/timing.env");
+  if (env.at("backend") == "host") {
+    EXPECT_EQ(r.out, "sandbox=host\n");  // this host's kernel has vcan: the first choice works
+    return;
+  }
+  EXPECT_EQ(env.at("backend"), "qemu");
+  EXPECT_EQ(r.out, "sandbox=qemu\n");
+  ASSERT_TRUE(env.count("passed_over_host") && env.count("passed_over_uml")) << read_text(dir + "/sandbox/timing.env");
+  EXPECT_NE(env.at("passed_over_uml").find("XSAVE area is"), std::string::npos) << env.at("passed_over_uml");
+  EXPECT_NE(r.err.find("fopid-vcan-sandbox: backend qemu"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("passed over uml: this CPU's XSAVE area is"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("passed over host: 'ip link add type vcan' failed"), std::string::npos) << r.err;
+  const auto t = read_timing(dir + "/sandbox/timing.env");
+  EXPECT_GT(t.at("t_vcan_up"), t.at("t_start"));
+  EXPECT_GT(t.at("t_script_end"), t.at("t_vcan_up"));
+  EXPECT_GE(t.at("t_end"), t.at("t_script_end"));
+}
+
+TEST(VcanSandbox, NoWorkingBackendFailsWith91AndOneLinePerBackend) {
+  const std::string dir = fresh_results_dir("sandbox_none");
+  write_text(dir + "/script.sh", "exit 0\n");
+  const auto r = run_command("FOPID_UML_KERNEL=/nonexistent/linux.uml FOPID_QEMU=/nonexistent/qemu-system-x86_64 '" +
+                                 kSandbox + "' --results '" + dir + "' '" + dir + "/script.sh'",
+                             dir);
+  if (r.exit_code == 0) {
+    EXPECT_EQ(read_env(dir + "/sandbox/timing.env").at("backend"), "host");  // a kernel with vcan
+    return;
+  }
+  EXPECT_EQ(r.exit_code, 91) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find("no way to get a vcan interface:\n  host: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("\n  uml: no User-Mode Linux kernel at '/nonexistent/linux.uml'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("\n  qemu: '/nonexistent/qemu-system-x86_64' not found"), std::string::npos) << r.err;
+}
+
+// --- the QEMU backend, asked for by name ---------------------------------------------------
+
+TEST(VcanSandboxQemu, RunsTheScriptWithVcanAndReportsBackend) {
+  const std::string dir = fresh_results_dir("sandbox_qemu_exit");
+  write_text(dir + "/script.sh",
+             "ip link show \"$FOPID_CAN_IFACE\" | grep -q 'link/can' || exit 3\n"
+             "ip link show \"$FOPID_CAN_IFACE\" | grep -q '[<,]UP[,>]' || exit 4\n"
+             "echo \"$FOPID_SANDBOX $FOPID_CAN_IFACE\" > \"$FOPID_RESULTS_DIR/seen.txt\"\n"
+             "echo to-stdout; echo to-stderr >&2; exit 7\n");
+  const auto r = run_command("'" + kSandbox + "' --mode qemu --results '" + dir + "' '" + dir + "/script.sh'", dir);
+  EXPECT_EQ(r.exit_code, 7) << r.err;
+  EXPECT_EQ(r.out, "to-stdout\n");
+  EXPECT_NE(r.err.find("to-stderr"), std::string::npos);
+  EXPECT_EQ(read_text(dir + "/seen.txt"), "qemu vcan0\n");
+  const auto env = read_env(dir + "/sandbox/timing.env");
+  EXPECT_EQ(env.at("backend"), "qemu");
+  EXPECT_TRUE(env.at("qemu_accel") == "tcg" || env.at("qemu_accel") == "kvm") << env.at("qemu_accel");
+  const auto t = read_timing(dir + "/sandbox/timing.env");
+  const double boot_to_vcan_s = t.at("t_vcan_up") - t.at("t_start");
+  EXPECT_GT(boot_to_vcan_s, 0.0);
+  EXPECT_GT(t.at("t_script_end"), t.at("t_vcan_up"));
+  RecordProperty("boot_to_vcan_ms", static_cast<int>(boot_to_vcan_s * 1000.0));
+}
+
+// A copy of the prepared guest kernel directory, with one file replaced.
+std::string fake_kernel_dir(const std::string& dir, const std::string& replace, const std::string& content) {
+  const auto real_dir = run_command("'" + kBin + "/fopid-guest-kernel' dir", kBin);
+  EXPECT_EQ(real_dir.exit_code, 0) << real_dir.err;
+  const std::filesystem::path real = real_dir.out.substr(0, real_dir.out.find('\n'));
+  const std::filesystem::path fake = std::filesystem::path(dir) / "kernel";
+  std::filesystem::create_directories(fake / "can");
+  for (const char* f : {"VERSION", "vmlinux", "boot-modules.cpio", "can/order"}) {
+    if (replace != f) std::filesystem::create_symlink(real / f, fake / f);
+  }
+  std::istringstream order(read_text((real / "can/order").string()));
+  std::string m;
+  while (std::getline(order, m)) {
+    if ("can/" + m != replace) std::filesystem::create_symlink(real / "can" / m, fake / "can" / m);
+  }
+  write_text((fake / replace).string(), content);
+  return fake.string();
+}
+
+TEST(VcanSandboxQemu, KernelThatDoesNotBootIsAClearFailure) {
+  const std::string dir = fresh_results_dir("sandbox_qemu_noboot");
+  write_text(dir + "/script.sh", "exit 0\n");
+  const std::string k = fake_kernel_dir(dir, "vmlinux", "not a kernel\n");
+  const auto r = run_command("FOPID_QEMU_KERNEL_DIR='" + k + "' '" + kSandbox + "' --mode qemu --timeout 60 --results '" +
+                                 dir + "' '" + dir + "/script.sh'",
+                             dir);
+  EXPECT_EQ(r.exit_code, 92) << r.err;
+  EXPECT_NE(r.err.find("QEMU guest did not boot"), std::string::npos) << r.err;
+}
+
+TEST(VcanSandboxQemu, ModuleTheGuestKernelRejectsIsAClearFailure) {
+  const std::string dir = fresh_results_dir("sandbox_qemu_badmodule");
+  write_text(dir + "/script.sh", "exit 0\n");
+  const std::string k = fake_kernel_dir(dir, "can/vcan.ko", "not a kernel module\n");
+  const auto r = run_command("FOPID_QEMU_KERNEL_DIR='" + k + "' '" + kSandbox + "' --mode qemu --results '" + dir +
+                                 "' '" + dir + "/script.sh'",
+                             dir);
+  EXPECT_EQ(r.exit_code, 93) << r.err;
+  EXPECT_NE(r.err.find("vcan could not be provisioned in the QEMU guest"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("vcan.ko"), std::string::npos) << r.err;
+}
+
+TEST(VcanSandboxQemu, UnpreparedGuestKernelIsAClearFailure) {
+  const std::string dir = fresh_results_dir("sandbox_qemu_nokernel");
+  write_text(dir + "/script.sh", "exit 0\n");
+  const auto r = run_command("FOPID_QEMU_KERNEL_DIR='" + dir + "/none' '" + kSandbox + "' --mode qemu --results '" + dir +
+                                 "' '" + dir + "/script.sh'",
+                             dir);
+  EXPECT_EQ(r.exit_code, 91) << r.err;
+  EXPECT_NE(r.err.find("qemu: the guest kernel is not prepared"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("fopid-guest-kernel install"), std::string::npos) << r.err;
+}
+
+TEST(VcanSandbox, UmlModuleTheGuestKernelRejectsIsAClearFailure) {
   const std::string dir = fresh_results_dir("sandbox_badmodule");
   write_text(dir + "/script.sh", "exit 0\n");
   // A module tree like Debian's, whose vcan.ko is not a module: the guest init must say so.
@@ -149,6 +314,13 @@ TEST(VcanSandbox, ModuleTheGuestKernelRejectsIsAClearFailure) {
   const auto r = run_command("FOPID_UML_MODULES='" + dir + "/modules' '" + kSandbox + "' --mode uml --results '" + dir +
                                  "' '" + dir + "/script.sh'",
                              dir);
+  if (run_command("'" + kBin + "/fopid-xsave-probe'", kBin).exit_code == 1) {
+    // On this CPU UML 6.1 panics before any module loads: the defined outcome is exit 92, after
+    // a warning that names the cause.
+    EXPECT_EQ(r.exit_code, 92) << r.err;
+    EXPECT_NE(r.err.find("XSAVE area is"), std::string::npos) << r.err;
+    return;
+  }
   EXPECT_EQ(r.exit_code, 93) << r.err;
   EXPECT_NE(r.err.find("vcan could not be provisioned"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("vcan.ko"), std::string::npos) << r.err;

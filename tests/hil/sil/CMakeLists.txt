@@ -40,12 +40,20 @@ add_test(NAME sil_repeat_over_vcan
 # splits a list-valued FIXTURES_REQUIRED and keeps only its first entry).
 set_tests_properties(sil_repeat_over_vcan PROPERTIES LABELS sil TIMEOUT 600
   FIXTURES_REQUIRED "sil_coeffs;sil_results" FIXTURES_SETUP sil_repeat)
+# Across backends: the same three through the QEMU guest (wherever the first two used UML or a
+# host vcan, this compares backends; under FOPID_SANDBOX_MODE=qemu it is QEMU three times).
+add_test(NAME sil_repeat_qemu_over_vcan
+  COMMAND fopid-hil-run --out "${_sil}/repeat-qemu" --coeffs-dir "${_sil}/coeffs" --no-plot --bus-log none
+          --sandbox qemu
+          "${_scen}/b1_step.json" "${_scen}/faults/loss.json" "${_scen}/faults/bad_crc.json")
+set_tests_properties(sil_repeat_qemu_over_vcan PROPERTIES LABELS sil TIMEOUT 600
+  FIXTURES_REQUIRED "sil_coeffs;sil_results;sil_repeat" FIXTURES_SETUP sil_repeat_qemu)
 add_executable(test_sil_determinism test_sil_determinism.cpp)
 fopid_warnings(test_sil_determinism)
 target_link_libraries(test_sil_determinism PRIVATE GTest::gtest_main fopid_hil_runner fopid_hil_test_support
   nlohmann_json::nlohmann_json)
 target_compile_definitions(test_sil_determinism PRIVATE FOPID_SIL_DIR="${_sil}")
-gtest_discover_tests(test_sil_determinism PROPERTIES LABELS sil FIXTURES_REQUIRED sil_repeat
+gtest_discover_tests(test_sil_determinism PROPERTIES LABELS sil FIXTURES_REQUIRED sil_repeat_qemu
   DISCOVERY_TIMEOUT 60)
 
 # The same runs against the design core's in-process simulation (fopid-tune simulate).

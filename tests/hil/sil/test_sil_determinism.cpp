@@ -1,6 +1,7 @@
 // Lockstep is deterministic: the same scenarios run twice over vcan (fixtures
 // sil_scenarios_over_vcan and sil_repeat_over_vcan, two separate sandbox boots) give the same
-// bytes. Only the start-up handshake may differ: it repeats a resting measurement until the
+// bytes, and so does a third run through the QEMU guest (sil_repeat_qemu_over_vcan), whatever
+// backend the first two used. Only the start-up handshake may differ: it repeats a resting measurement until the
 // controller has started, which takes a machine-dependent number of tries. Those repeats shift
 // the E2E counters of every later measurement frame, so frames.log is compared byte for byte
 // when the two runs needed the same number of tries and frame by frame (identifier and value
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "common/can/avr_codec.hpp"
@@ -39,11 +41,14 @@ std::vector<std::pair<float, int>> commands(const std::string& log) {
   return out;
 }
 
-class LockstepRepeat : public ::testing::TestWithParam<const char*> {};
+// (scenario, folder of the second run): "repeat" is a second boot of the same backend,
+// "repeat-qemu" a run through the QEMU guest.
+class LockstepRepeat : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
 
 TEST_P(LockstepRepeat, SameBytesTwice) {
-  const std::string a = kSil + "/runs/" + GetParam() + "/";
-  const std::string b = kSil + "/repeat/" + GetParam() + "/";
+  const auto [scenario, second] = GetParam();
+  const std::string a = kSil + "/runs/" + scenario + "/";
+  const std::string b = kSil + "/" + second + "/" + scenario + "/";
   const std::string trace = read_text(a + "trace.csv");
   ASSERT_GT(trace.size(), 10000u) << a;
   EXPECT_TRUE(trace == read_text(b + "trace.csv")) << "trace.csv differs between " << a << " and " << b;
@@ -67,6 +72,13 @@ TEST_P(LockstepRepeat, SameBytesTwice) {
 }
 
 // A fault-free step, a seeded random loss, and a fault that puts the controller in FAULT.
-INSTANTIATE_TEST_SUITE_P(Sil, LockstepRepeat, ::testing::Values("b1_step", "fault_loss", "fault_bad_crc"));
+INSTANTIATE_TEST_SUITE_P(Sil, LockstepRepeat,
+                         ::testing::Combine(::testing::Values("b1_step", "fault_loss", "fault_bad_crc"),
+                                            ::testing::Values("repeat", "repeat-qemu")),
+                         [](const ::testing::TestParamInfo<LockstepRepeat::ParamType>& p) {
+                           std::string n = std::string(std::get<0>(p.param)) + "_" + std::get<1>(p.param);
+                           for (auto& c : n) c = (c == '-') ? '_' : c;
+                           return n;
+                         });
 
 }  // namespace
