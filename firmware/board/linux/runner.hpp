@@ -4,7 +4,11 @@
 //             simulated (k * Ts) and is also the HAL's clock (LinuxHal::Clock::step), so a SIL
 //             run is deterministic whatever the host's timing.
 //             When no measurement arrives for idle_step_ms of wall time, one step is taken
-//             anyway so that a silent plant still ends in the measurement-timeout fault.
+//             anyway so that a plant that goes silent still ends in the measurement-timeout
+//             fault. Only after the first measurement: before it there is nothing to time out
+//             against, and how long a plant takes to start is the machine's business (seconds
+//             in a loaded guest), so an idle step there would put a machine-dependent command
+//             frame on the bus.
 //   realtime: clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME) on a fixed grid of releases;
 //             each step gets its release time; a release already passed when the previous step
 //             ends is skipped, counted, and shows as an overrun in the application.
@@ -70,6 +74,7 @@ RunResult run_lockstep(SocketCan& bus, LinuxHal& hal, App& app, const RunLimits&
   // One blocking receive per frame: a period costs the plant's two system calls and these two
   // (receive, send of the command), which is what bounds a lockstep run's speed in UML.
   const int wait_ms = lim.idle_step_ms > 0 ? lim.idle_step_ms : 1000;
+  bool measured = false;
   while (stop == 0 && !detail::done(lim, r.steps)) {
     can::Frame f{};
     const auto got = bus.read_wait(f, wait_ms);
@@ -78,14 +83,17 @@ RunResult run_lockstep(SocketCan& bus, LinuxHal& hal, App& app, const RunLimits&
       return r;
     }
     if (got == SocketCan::Read::empty) {
-      if (stop == 0 && lim.idle_step_ms > 0) {
+      if (stop == 0 && lim.idle_step_ms > 0 && measured) {
         ++r.idle_steps;
         step();
       }
       continue;
     }
     hal.push(f);
-    if (!f.error && !f.extended && f.id == can::avr::kMeasurement.id) step();
+    if (!f.error && !f.extended && f.id == can::avr::kMeasurement.id) {
+      measured = true;
+      step();
+    }
   }
   return r;
 }
