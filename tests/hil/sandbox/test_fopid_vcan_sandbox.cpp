@@ -183,7 +183,8 @@ TEST(VcanSandbox, XsaveProbeReportsTheEnabledStateSize) {
 TEST(VcanSandbox, AutoPassesOverUmlWhenTheProbeSaysItWouldPanic) {
   const std::string dir = fresh_results_dir("sandbox_auto_xsave");
   write_text(dir + "/script.sh", "echo \"sandbox=$FOPID_SANDBOX\"\n");
-  const auto r = run_command("FOPID_UML_XSAVE_LIMIT=0 '" + kSandbox + "' --results '" + dir + "' '" + dir + "/script.sh'", dir);
+  const auto r = run_command(
+      "FOPID_UML_XSAVE_LIMIT=0 '" + kSandbox + "' --mode auto --results '" + dir + "' '" + dir + "/script.sh'", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto env = read_env(dir + "/sandbox/timing.env");
   if (env.at("backend") == "host") {
@@ -207,7 +208,7 @@ TEST(VcanSandbox, NoWorkingBackendFailsWith91AndOneLinePerBackend) {
   const std::string dir = fresh_results_dir("sandbox_none");
   write_text(dir + "/script.sh", "exit 0\n");
   const auto r = run_command("FOPID_UML_KERNEL=/nonexistent/linux.uml FOPID_QEMU=/nonexistent/qemu-system-x86_64 '" +
-                                 kSandbox + "' --results '" + dir + "' '" + dir + "/script.sh'",
+                                 kSandbox + "' --mode auto --results '" + dir + "' '" + dir + "/script.sh'",
                              dir);
   if (r.exit_code == 0) {
     EXPECT_EQ(read_env(dir + "/sandbox/timing.env").at("backend"), "host");  // a kernel with vcan
