@@ -39,7 +39,8 @@
 #
 # Environment: FOPID_UML_KERNEL, FOPID_UML_MODULES, FOPID_UML_MEM (256M), FOPID_GUEST_INIT,
 # FOPID_UML_XSAVE_LIMIT (bytes, 2696), FOPID_QEMU (qemu-system-x86_64), FOPID_QEMU_KERNEL_DIR,
-# FOPID_QEMU_MEM (256M), FOPID_QEMU_ACCEL (auto, kvm or tcg).
+# FOPID_QEMU_MEM (256M), FOPID_QEMU_ACCEL (auto, kvm or tcg), FOPID_QEMU_APPEND (more kernel
+# options, e.g. initcall_debug to see where the boot's time goes).
 #
 # Timing (DIR/sandbox/timing.env): t_start, t_guest_init, t_vcan_up, t_script_end, t_end
 # (seconds since the epoch, on the host's clock: UML shares it; a QEMU guest reports each
@@ -62,6 +63,7 @@ xsave_probe=$here/fopid-xsave-probe
 qemu=${FOPID_QEMU:-qemu-system-x86_64}
 qemu_mem=${FOPID_QEMU_MEM:-256M}
 qemu_accel=${FOPID_QEMU_ACCEL:-auto}
+qemu_append=${FOPID_QEMU_APPEND:-}
 guest_initramfs=$here/fopid-guest-initramfs.cpio
 script=""
 
@@ -287,7 +289,7 @@ run_qemu() {  # ACCEL; sets guest_rc
   # QEMU's option syntax doubles commas inside values.
   local q_results=${results//,/,,}
   # norandmaps: a dynamically linked program starts in 12 ms instead of 45 ms under TCG.
-  local append="console=ttyS0 quiet panic=-1 norandmaps -- \"$results\" \"$sb/init.sh\""
+  local append="console=ttyS0 quiet panic=-1 norandmaps${qemu_append:+ $qemu_append} -- \"$results\" \"$sb/init.sh\""
   local krc=0
   local started=0
   {
