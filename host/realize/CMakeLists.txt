@@ -8,6 +8,8 @@ add_library(fopid_realize STATIC
   emit.cpp
   from_design.cpp
   evaluate_discrete.cpp
+  noise_gain.cpp
+  deployed_evaluator.cpp
   deployed_sim.cpp)
 target_include_directories(fopid_realize PUBLIC "${FOPID_SOURCE_ROOT}")
 target_link_libraries(fopid_realize PUBLIC fopid_design fopid_common Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)

@@ -111,13 +111,10 @@ DiscreteEvaluation evaluate_discrete(const design::FopidGains& gains, const desi
 
   {
     const double w_from = std::isfinite(m.wgc_rad_s) ? m.wgc_rad_s : approx.wb_rad_s;
-    constexpr int kPoints = 400;
-    const double ratio = nyquist / w_from;
-    for (int k = 0; k <= kPoints; ++k) {
-      const double w = k == kPoints ? nyquist : w_from * std::pow(ratio, static_cast<double>(k) / kPoints);
-      const double g = std::abs(response(rc, w));
-      if (g > ev.noise_gain.max_gain) ev.noise_gain = {g, w};
-    }
+    const std::vector<double> w = design::log_grid(grid);
+    std::vector<cd> c_w(w.size());
+    for (std::size_t i = 0; i < w.size(); ++i) c_w[i] = response(rc, w[i]);
+    ev.noise_gain = noise_gain_peak([&](double x) { return response(rc, x); }, w, c_w, w_from, nyquist);
   }
 
   if (options.stability || options.step) {

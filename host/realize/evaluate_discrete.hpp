@@ -7,12 +7,14 @@
 // -> effective transfer function of the stored coefficients -> sampled loop with ZOH and
 // `delay_samples` of computation delay. Margins and Ms from the frequency response of that loop
 // (sampled_loop.hpp, 0 < w < pi/Ts); stability from the eigenvalues of the exact discrete closed
-// loop; step metrics from its sampled step response over `step_horizon_s`.
+// loop; step metrics from its sampled step response over `step_horizon_s`; noise gain as in
+// noise_gain.hpp. The tuner evaluates the same quantities faster with DeployedEvaluator.
 #include <vector>
 
 #include "host/design/evaluate.hpp"
 #include "host/realize/accuracy.hpp"
 #include "host/realize/discretize.hpp"
+#include "host/realize/noise_gain.hpp"
 #include "host/realize/quantize.hpp"
 
 namespace fopid::realize {
@@ -35,16 +37,6 @@ struct DiscreteAccuracy {
   Deviation float64_vs_continuous_low;    // over [wb, 0.01 pi/Ts]
   std::vector<Deviation> float64_vs_continuous_per_decade;  // (0.01 pi/Ts, pi/(2 Ts)]
   Deviation rolloff_vs_ideal_low;         // realisable continuous vs the design core's model
-};
-
-// Measurement-noise gain of the realised controller: max |C(e^{jwTs})| for w in [w_from, pi/Ts),
-// w_from = the sampled loop's gain crossover (or wb when it has none), on a log grid of 400 points
-// plus Nyquist itself. It is the command change, in pu, per pu of measurement change at those
-// frequencies: one LSB of the measured voltage (e.g. 1e-4 pu) moves the command by up to
-// hf_gain * LSB from one sample to the next. A FOPID with mu near 2 reaches 1e4 to 1e6.
-struct NoiseGain {
-  double max_gain = 0.0;  // pu of command per pu of measurement
-  double at_rad_s = 0.0;
 };
 
 struct DiscreteEvaluation {

@@ -69,9 +69,7 @@ double controller_step(const DiscreteController& c, const Layout& l, const Eigen
 
 }  // namespace
 
-ClosedLoop closed_loop(const DiscreteController& c, const SampledLoopOptions& opt) {
-  if (opt.delay_samples < 0) throw design::InputError("computation delay must be >= 0 samples");
-  const auto& p = opt.plant;
+ZohPlant zoh_plant(const model::AvrPlantParams& p, double ts_s) {
   // Plant states: amplifier, exciter, generator (terminal voltage), sensor.
   Eigen::Matrix<double, 5, 5> m = Eigen::Matrix<double, 5, 5>::Zero();
   m(0, 0) = -1.0 / p.amplifier.tau_s;
@@ -82,9 +80,15 @@ ClosedLoop closed_loop(const DiscreteController& c, const SampledLoopOptions& op
   m(2, 2) = -1.0 / p.generator.tau_s;
   m(3, 2) = p.sensor.gain / p.sensor.tau_s;
   m(3, 3) = -1.0 / p.sensor.tau_s;
-  const Eigen::Matrix<double, 5, 5> e = (m * c.ts_s).exp();  // ZOH: [Ad Bd; 0 1]
-  const Eigen::Matrix4d ad = e.topLeftCorner<4, 4>();
-  const Eigen::Vector4d bd = e.topRightCorner<4, 1>();
+  const Eigen::Matrix<double, 5, 5> e = (m * ts_s).exp();  // ZOH: [Ad Bd; 0 1]
+  return {e.topLeftCorner<4, 4>(), e.topRightCorner<4, 1>()};
+}
+
+ClosedLoop closed_loop(const DiscreteController& c, const SampledLoopOptions& opt) {
+  if (opt.delay_samples < 0) throw design::InputError("computation delay must be >= 0 samples");
+  const ZohPlant zp = zoh_plant(opt.plant, c.ts_s);
+  const Eigen::Matrix4d& ad = zp.ad;
+  const Eigen::Vector4d& bd = zp.bd;
 
   const Layout l = layout_of(c);
   const int np = 4, nc = l.n, nd = opt.delay_samples;

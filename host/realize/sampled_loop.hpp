@@ -39,6 +39,14 @@ struct ClosedLoop {
 
 ClosedLoop closed_loop(const DiscreteController& c, const SampledLoopOptions& opt);
 
+// The plant discretised exactly under ZOH at ts_s: x[n+1] = ad x[n] + bd u[n], states amplifier,
+// exciter, generator (terminal voltage), sensor (measured voltage).
+struct ZohPlant {
+  Eigen::Matrix4d ad;
+  Eigen::Vector4d bd;
+};
+ZohPlant zoh_plant(const model::AvrPlantParams& plant, double ts_s);
+
 // Largest |eigenvalue| of the closed-loop matrix (stable iff < 1).
 double spectral_radius(const ClosedLoop& cl);
 

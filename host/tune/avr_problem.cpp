@@ -19,7 +19,10 @@ AvrProblem::AvrProblem(design::ControllerKind kind, std::vector<double> lower,
       discrete_(std::move(discrete)) {
   options_.stability = true;
   options_.step = false;
-  if (discrete_) discrete_->accuracy = false;  // frequency-response deviations are for reports only
+  if (discrete_) {
+    discrete_->accuracy = false;  // frequency-response deviations are for reports only
+    deployed_.emplace(plant_, options_, *discrete_);
+  }
 }
 
 design::FopidGains AvrProblem::gains(std::span<const double> x) const {
@@ -68,7 +71,7 @@ double AvrProblem::evaluate(std::span<const double> x, std::span<double> f) cons
     design::EvalReport r;
     double noise_gain = 0.0;
     if (discrete_) {
-      auto ev = realize::evaluate_discrete(gains(x), plant_, options_, *discrete_);
+      auto ev = deployed_->evaluate(gains(x));
       r = std::move(ev.report);
       noise_gain = ev.noise_gain.max_gain;
     } else {

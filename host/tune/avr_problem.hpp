@@ -20,7 +20,9 @@
 // (realize::evaluate_discrete): Oustaloup model with the integer split, derivative roll-off,
 // discretisation at Ts, coefficient quantisation, ZOH plant and the computation delay; margins from
 // the sampled loop's frequency response on (0, pi/Ts), stability from the eigenvalues of the discrete
-// closed loop. The front is then the "honest" one: what the flashed controller achieves.
+// closed loop. The front is then the "honest" one: what the flashed controller achieves. The
+// optimiser's evaluations go through realize::DeployedEvaluator (same margins, noise gain and
+// stability verdict, several times faster); report() uses the full evaluate_discrete().
 #include <optional>
 #include <span>
 #include <vector>
@@ -29,6 +31,7 @@
 #include "host/design/evaluate.hpp"
 #include "host/design/plant.hpp"
 #include "host/optim/problem.hpp"
+#include "host/realize/deployed_evaluator.hpp"
 #include "host/realize/evaluate_discrete.hpp"
 
 namespace fopid::tune {
@@ -43,6 +46,7 @@ struct PracticalConstraints {
 
 class AvrProblem final : public optim::Problem {
  public:
+  // Throws design::InputError when `discrete` holds unusable options (tune_config checks them first).
   AvrProblem(design::ControllerKind kind, std::vector<double> lower, std::vector<double> upper,
              design::AvrPlantParams plant, design::EvalOptions options,
              PracticalConstraints constraints,
@@ -66,6 +70,7 @@ class AvrProblem final : public optim::Problem {
   design::EvalOptions options_;
   PracticalConstraints constraints_;
   std::optional<realize::DiscreteOptions> discrete_;
+  std::optional<realize::DeployedEvaluator> deployed_;
 };
 
 }  // namespace fopid::tune
