@@ -82,6 +82,13 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
                  "0.1 pu of command")
       ->each([&a](const std::string&) { a.has_max_noise_gain = true; });
   add_discrete_options(&cmd, a.discrete);
+  if (!study) {
+    cmd.add_option("--archive", a.archive,
+                   "front size: pareto.csv holds every feasible non-dominated candidate evaluated, thinned by "
+                   "crowding distance to at most this many (the hypervolume per generation is this archive's); "
+                   "0 = the final population's first front")
+        ->capture_default_str();
+  }
   cmd.add_flag("--quiet", a.quiet, "no progress line on stderr");
   cmd.add_option("--out", a.out, "output directory")->required();
 }
@@ -98,6 +105,7 @@ tune::TuneConfig config_from_args(const TuneArgs& a, const std::string& rng, dou
   c.nsga2.gamultiobj.elite_count = a.elite;
   c.nsga2.gamultiobj.pareto_fraction = a.pareto_fraction;
   c.nsga2.gamultiobj.crossover_fraction = cr;
+  c.archive_size = a.archive;
   if (!a.bounds.empty()) {
     const auto b = parse_number_list(a.bounds, "--bounds");
     if (b.size() % 2 != 0) throw UsageError("--bounds needs LO,HI pairs");

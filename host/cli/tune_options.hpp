@@ -28,6 +28,7 @@ struct TuneArgs {
   bool no_split = false;
   std::string plant_file;
   std::size_t threads = 0;  // 0: all hardware threads
+  std::size_t archive = 200;
   double max_ms = 0.0, min_gm_db = 0.0, max_wgc = 0.0, max_noise_gain = 0.0;
   bool has_max_ms = false, has_min_gm_db = false, has_max_wgc = false, has_max_noise_gain = false;
   bool quiet = false;

@@ -1,6 +1,7 @@
 # fopid_optim: the multi-objective optimiser (NSGA-II, random sources, quality indicators).
 # Knows nothing about the AVR problem.
 add_library(fopid_optim STATIC
+  archive.cpp
   batch_evaluate.cpp
   canonical_operators.cpp
   crowding.cpp

@@ -68,7 +68,7 @@ Nsga2Result run_nsga2(const Problem& problem, const Nsga2Options& options, Rando
   Fronts fronts;
   nondominated_sort(parents, fronts);
   for (const auto& f : fronts) assign_crowding(parents, f);
-  if (observer) observer(GenerationInfo{0, evaluations, parents});
+  if (observer) observer(GenerationInfo{0, evaluations, parents, parents});
 
   Population children(n_children, dim, nobj);
   Population merged(n + n_children, dim, nobj);
@@ -91,7 +91,7 @@ Nsga2Result run_nsga2(const Problem& problem, const Nsga2Options& options, Rando
       controlled_elitism_survival(merged, fronts, n, options.gamultiobj.pareto_fraction, next);
     }
     std::swap(parents, next);
-    if (observer) observer(GenerationInfo{gen, evaluations, parents});
+    if (observer) observer(GenerationInfo{gen, evaluations, parents, children});
   }
   return Nsga2Result{std::move(parents), evaluations};
 }

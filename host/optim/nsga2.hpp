@@ -29,6 +29,8 @@ struct GenerationInfo {
   std::size_t generation;   // 0 = the evaluated initial population
   std::size_t evaluations;  // cumulative
   const Population& population;  // ranks and crowding are set
+  const Population& evaluated;   // the individuals evaluated in this generation (generation 0: the
+                                 // initial population), for an external archive
 };
 
 using GenerationObserver = std::function<void(const GenerationInfo&)>;

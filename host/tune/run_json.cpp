@@ -1,5 +1,7 @@
 #include "host/tune/run_json.hpp"
 
+#include <string>
+
 #include "host/design/fractional.hpp"
 #include "host/tune/paper_table1.hpp"
 
@@ -28,6 +30,10 @@ nlohmann::json run_json(const TuneConfig& c, const TuneResult& r) {
       {"pop", o.population},
       {"gen", o.generations},
       {"threads", c.threads},
+      {"archive_size", c.archive_size},
+      {"front", c.archive_size > 0 ? "external archive of every feasible non-dominated candidate evaluated, "
+                                     "thinned by crowding distance to archive_size"
+                                   : "feasible first front of the final population"},
       {"lower_bounds", c.lower},
       {"upper_bounds", c.upper},
       {"approx", design::to_string(c.eval.approx.method)},
@@ -98,8 +104,9 @@ nlohmann::json run_json(const TuneConfig& c, const TuneResult& r) {
         {"front_reevaluated", front_hypervolume(r.front)},
         {"reference", {0.0, 0.0}},
         {"convention",
-         "area dominated in the (wgc_rad_s, pm_deg) plane, both maximised, reference (0, 0); "
-         "feasible first front; unit rad/s*deg"},
+         std::string("area dominated in the (wgc_rad_s, pm_deg) plane, both maximised, reference (0, 0); ") +
+             (c.archive_size > 0 ? "external archive after each generation" : "feasible first front") +
+             "; unit rad/s*deg"},
         {"per_generation", r.hypervolume_per_generation}}},
       {"paper_table1", table1},
   };

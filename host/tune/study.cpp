@@ -24,6 +24,7 @@ StudyResult run_study(const TuneConfig& base, const std::vector<std::string>& rn
         c.rng = rng;
         c.seed = s;
         c.nsga2.gamultiobj.crossover_fraction = cr;
+        c.archive_size = 0;  // the study compares final populations (its hypervolume convention)
         const TuneResult r = run_tune(c);
         arm.hypervolume.push_back(r.hypervolume_per_generation.back());
         arm.wall_time_s.push_back(r.wall_time_s);

@@ -102,6 +102,7 @@ std::string finalise_config(TuneConfig& c) {
     }
     if (!c.eval.approx.split_integer) return "--approx discrete needs the integer split (drop --no-split)";
   }
+  if (c.archive_size == 1) return "--archive must be 0 (final population's front) or >= 2";
   const auto& k = c.constraints;
   if (k.max_ms && !(std::isfinite(*k.max_ms) && *k.max_ms > 1.0)) return "--max-ms must be finite and > 1";
   if (k.min_gm_db && !std::isfinite(*k.min_gm_db)) return "--min-gm-db must be finite";

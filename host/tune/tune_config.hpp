@@ -31,6 +31,9 @@ struct TuneConfig {
   // order and band of the realised controller).
   std::optional<realize::DiscreteOptions> discrete;
   std::size_t threads = 1;
+  // Size of the external archive that pareto.csv and the per-generation hypervolume come from
+  // (optim/archive.hpp); 0: the final population's feasible first front instead.
+  std::size_t archive_size = 200;
 
   static optim::Nsga2Options paper_nsga2_options();
 };

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 
+#include "host/optim/archive.hpp"
 #include "host/optim/front.hpp"
 #include "host/optim/hypervolume.hpp"
 #include "host/optim/make_random_source.hpp"
@@ -17,6 +19,12 @@ namespace {
 // Objectives are stored negated (minimised); the reference (0, 0) becomes (0, 0) as well.
 double hv_of_minimised(const std::vector<optim::Point2>& pts) {
   return optim::hypervolume_2d(pts, {0.0, 0.0});
+}
+
+std::vector<optim::Point2> all_points(const optim::Population& pop) {
+  std::vector<optim::Point2> pts;
+  for (std::size_t i = 0; i < pop.size(); ++i) pts.push_back({pop.f(i)[0], pop.f(i)[1]});
+  return pts;
 }
 
 }  // namespace
@@ -41,8 +49,16 @@ TuneResult run_tune(const TuneConfig& c, const ProgressFn& progress) {
   if (!rng) throw std::invalid_argument("unknown random source " + c.rng);
   optim::ThreadPool pool(c.threads);
   TuneResult result;
+  std::optional<optim::ParetoArchive> archive;
+  if (c.archive_size > 0) archive.emplace(c.archive_size, problem.dimension(), problem.objective_count());
   const auto observer = [&](const optim::GenerationInfo& g) {
-    const double hv = hv_of_minimised(optim::first_front_points(g.population));
+    double hv = 0.0;
+    if (archive) {
+      archive->offer(g.evaluated);
+      hv = hv_of_minimised(all_points(archive->members()));
+    } else {
+      hv = hv_of_minimised(optim::first_front_points(g.population));
+    }
     result.hypervolume_per_generation.push_back(hv);
     if (progress) {
       const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -53,9 +69,10 @@ TuneResult run_tune(const TuneConfig& c, const ProgressFn& progress) {
   result.evaluations = r.evaluations;
 
   std::vector<std::vector<double>> xs;
-  for (std::size_t i = 0; i < r.population.size(); ++i) {
-    if (r.population.rank(i) != 0 || r.population.violation(i) > 0.0) continue;
-    const auto x = r.population.x(i);
+  const optim::Population& source = archive ? archive->members() : r.population;
+  for (std::size_t i = 0; i < source.size(); ++i) {
+    if (source.rank(i) != 0 || source.violation(i) > 0.0) continue;
+    const auto x = source.x(i);
     xs.emplace_back(x.begin(), x.end());
   }
   std::sort(xs.begin(), xs.end());

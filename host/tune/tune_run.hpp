@@ -1,10 +1,12 @@
 #pragma once
-// One tuning run: NSGA-II on the AVR problem, the final front re-evaluated with full reports, and
-// the front's hypervolume after every generation.
+// One tuning run: NSGA-II on the AVR problem, the front re-evaluated with full reports, and the
+// front's hypervolume after every generation. The front is the external archive of every feasible
+// non-dominated candidate evaluated (config.archive_size members at most; optim/archive.hpp), or
+// with archive_size 0 the final population's feasible first front.
 //
 // Hypervolume convention (run.json, study): the area dominated by the front in the
 // (wgc_rad_s, pm_deg) plane, both maximised, with reference point (0 rad/s, 0 deg); unit rad/s*deg.
-// Exact (2-D sweep), over the feasible first front only.
+// Exact (2-D sweep), over the archive (or the feasible first front) after each generation.
 #include <cstddef>
 #include <functional>
 #include <vector>

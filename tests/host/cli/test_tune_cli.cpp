@@ -130,6 +130,7 @@ TEST(CliTune, BadInputExitsTwoAndLeavesDirUntouched) {
       {"tune --max-noise-gain 1000 --out " + d.string(), "--max-noise-gain needs --approx discrete"},
       {"tune --approx discrete --max-noise-gain -1 --out " + d.string(), "--max-noise-gain"},
       {"tune --approx discrete --realization q15 --out " + d.string(), "--realization"},
+      {"tune --archive 1 --out " + d.string(), "--archive"},
   };
   for (const auto& c : cases) {
     const auto r = run(c.args);

@@ -24,8 +24,9 @@ TEST(Study, ArmsSeedsAndPairwiseTests) {
     EXPECT_GE(t["p_two_sided"].get<double>(), 0.0);
     EXPECT_LE(t["p_two_sided"].get<double>(), 1.0);
   }
-  // Run k of an arm is the tune run with seed k: reproduce one.
+  // Run k of an arm is the tune run with seed k and the final population's front: reproduce one.
   tune::TuneConfig one = c;
+  one.archive_size = 0;
   one.rng = "prng";
   one.seed = 2;
   one.nsga2.gamultiobj.crossover_fraction = 0.8;

@@ -60,3 +60,34 @@ TEST(TuneRun, DominanceCheck) {
   EXPECT_FALSE(tune::front_dominates(front, 10.0, 50.0));  // equal is not dominated
   EXPECT_FALSE(tune::front_dominates(front, 11.0, 10.0));
 }
+
+// The archive holds every feasible non-dominated candidate evaluated, the final population's
+// members included, so its front is never worse than that population's first front, it is
+// mutually non-dominated, and it respects its capacity.
+TEST(TuneRun, ArchiveFrontContainsAtLeastTheFinalPopulationsFront) {
+  auto with_archive = small(2, "henon");
+  with_archive.nsga2.population = 40;
+  with_archive.nsga2.generations = 12;
+  with_archive.archive_size = 30;
+  auto without = with_archive;
+  without.archive_size = 0;
+  const auto a = tune::run_tune(with_archive);
+  const auto p = tune::run_tune(without);
+  EXPECT_GE(tune::front_hypervolume(a.front), tune::front_hypervolume(p.front));
+  EXPECT_LE(a.front.size(), 30u);
+  EXPECT_GT(a.front.size(), p.front.size());
+  for (const auto& r : a.front) {
+    EXPECT_FALSE(tune::front_dominates(a.front, r.report.wgc_rad_s, r.report.pm_deg));
+  }
+  // The per-generation hypervolume of the archive never decreases: a member leaves only when a
+  // dominating candidate enters or by thinning; thinning keeps the ends, so with a capacity
+  // above the front size it is monotone.
+  auto big = with_archive;
+  big.archive_size = 100000;
+  const auto b = tune::run_tune(big);
+  for (std::size_t g = 1; g < b.hypervolume_per_generation.size(); ++g) {
+    EXPECT_GE(b.hypervolume_per_generation[g], b.hypervolume_per_generation[g - 1]) << g;
+  }
+  EXPECT_NEAR(tune::front_hypervolume(b.front), b.hypervolume_per_generation.back(),
+              1e-9 * b.hypervolume_per_generation.back());
+}
