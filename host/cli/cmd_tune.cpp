@@ -90,7 +90,10 @@ void register_tune(CLI::App& app) {
       "Writes pareto.csv, run.json (hypervolume per generation: area in the (wgc rad/s, PM deg) "
       "plane above reference (0, 0)) and pareto.png into --out.");
   add_tune_options(*cmd, *args, false);
-  cmd->callback([args] { run(*args); });
+  cmd->callback([args, cmd] {
+    apply_tune_preset(*cmd, *args);
+    run(*args);
+  });
 }
 
 }  // namespace fopid::cli

@@ -83,14 +83,43 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
       ->each([&a](const std::string&) { a.has_max_noise_gain = true; });
   add_discrete_options(&cmd, a.discrete);
   if (!study) {
+    cmd.add_option("--preset", a.preset,
+                   "default: gamultiobj with Cr 0.2, 130 generations then 17 rounds of front refinement "
+                   "(--refine), corner start, archive of 200 (same evaluation count as the paper's run); "
+                   "paper: the paper's configuration (Cr 0.8, 150 generations, no refinement, the final "
+                   "population's front). Options given explicitly override either")
+        ->check(CLI::IsMember({"default", "paper"}))
+        ->capture_default_str();
     cmd.add_option("--archive", a.archive,
                    "front size: pareto.csv holds every feasible non-dominated candidate evaluated, thinned by "
                    "crowding distance to at most this many (the hypervolume per generation is this archive's); "
                    "0 = the final population's first front")
         ->capture_default_str();
+    cmd.add_flag("--corners,!--no-corners", a.corners, "start from the box corners (2^n of them, at most a quarter of --pop) "
+                 "plus uniform draws");
+    cmd.add_option("--restarts", a.restarts,
+                   "independent NSGA-II runs of --pop x --gen in sequence, one random stream, one archive")
+        ->capture_default_str();
+    cmd.add_option("--refine", a.refine,
+                   "rounds of local refinement after the generations: each round perturbs every archive member "
+                   "(Gaussian, clipped to the box) and offers the children back to the archive")
+        ->capture_default_str();
+    cmd.add_option("--refine-sigma", a.refine_sigma,
+                   "START,END: perturbation standard deviation as a fraction of each variable's range, "
+                   "geometric from START (first round) to END (last)")
+        ->capture_default_str();
   }
   cmd.add_flag("--quiet", a.quiet, "no progress line on stderr");
   cmd.add_option("--out", a.out, "output directory")->required();
+}
+
+void apply_tune_preset(const CLI::App& cmd, TuneArgs& a) {
+  if (a.preset != "default") return;
+  if (cmd.count("--cr") == 0) a.cr = "0.2";
+  if (cmd.count("--gen") == 0) a.gen = 130;
+  if (cmd.count("--refine") == 0) a.refine = 17;
+  if (cmd.count("--corners") == 0 && cmd.count("--no-corners") == 0) a.corners = true;
+  if (cmd.count("--archive") == 0) a.archive = 200;
 }
 
 tune::TuneConfig config_from_args(const TuneArgs& a, const std::string& rng, double cr) {
@@ -106,6 +135,16 @@ tune::TuneConfig config_from_args(const TuneArgs& a, const std::string& rng, dou
   c.nsga2.gamultiobj.pareto_fraction = a.pareto_fraction;
   c.nsga2.gamultiobj.crossover_fraction = cr;
   c.archive_size = a.archive;
+  c.refinement.rounds = a.refine;
+  c.restarts = a.restarts;
+  c.nsga2.corners = a.corners;
+  c.refinement.children_per_round = a.pop;
+  {
+    const auto sg = parse_number_list(a.refine_sigma, "--refine-sigma");
+    if (sg.size() != 2) throw UsageError("--refine-sigma needs START,END");
+    c.refinement.sigma_start = sg[0];
+    c.refinement.sigma_end = sg[1];
+  }
   if (!a.bounds.empty()) {
     const auto b = parse_number_list(a.bounds, "--bounds");
     if (b.size() % 2 != 0) throw UsageError("--bounds needs LO,HI pairs");

@@ -28,7 +28,14 @@ struct TuneArgs {
   bool no_split = false;
   std::string plant_file;
   std::size_t threads = 0;  // 0: all hardware threads
-  std::size_t archive = 200;
+  // Defaults are the paper's configuration (what `study` and `tune --preset paper` run);
+  // apply_tune_preset() replaces those not given on the command line by the tuner's defaults.
+  std::string preset = "default";
+  std::size_t archive = 0;
+  std::size_t refine = 0;
+  std::size_t restarts = 1;
+  bool corners = false;
+  std::string refine_sigma = "0.05,0.002";
   double max_ms = 0.0, min_gm_db = 0.0, max_wgc = 0.0, max_noise_gain = 0.0;
   bool has_max_ms = false, has_min_gm_db = false, has_max_wgc = false, has_max_noise_gain = false;
   bool quiet = false;
@@ -37,6 +44,11 @@ struct TuneArgs {
 
 // Adds the shared options to `cmd`; `study` selects list-valued --rng/--cr help texts.
 void add_tune_options(CLI::App& cmd, TuneArgs& args, bool study);
+
+// `tune --preset default` (the default): Cr 0.2, 130 generations, 17 refinement rounds, corner
+// start, archive of 200, for every one of those options not given explicitly; `--preset paper`
+// keeps the paper's values (Cr 0.8, 150 generations, final population's front).
+void apply_tune_preset(const CLI::App& cmd, TuneArgs& args);
 
 // Builds and validates the configuration. Throws UsageError naming the option on bad input.
 // For the study, rng and cr are taken from the first list items (the caller sweeps the lists).

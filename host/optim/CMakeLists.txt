@@ -6,6 +6,7 @@ add_library(fopid_optim STATIC
   canonical_operators.cpp
   crowding.cpp
   front.cpp
+  front_refinement.cpp
   gamultiobj_operators.cpp
   henon_source.cpp
   hypervolume.cpp

@@ -1,5 +1,6 @@
 #include "host/optim/nsga2.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -58,9 +59,17 @@ Nsga2Result run_nsga2(const Problem& problem, const Nsga2Options& options, Rando
       options.operators == OperatorSet::gamultiobj ? n - options.gamultiobj.elite_count : n;
 
   Population parents(n, dim, nobj);
+  std::size_t n_corners = 0;
+  if (options.corners) {
+    n_corners = dim < 20 ? std::min(std::size_t{1} << dim, n / 4) : n / 4;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     auto x = parents.x(i);
-    for (std::size_t j = 0; j < dim; ++j) x[j] = lo[j] + rng.uniform() * (hi[j] - lo[j]);
+    if (i < n_corners) {
+      for (std::size_t j = 0; j < dim; ++j) x[j] = ((i >> j) & 1U) != 0 ? hi[j] : lo[j];
+    } else {
+      for (std::size_t j = 0; j < dim; ++j) x[j] = lo[j] + rng.uniform() * (hi[j] - lo[j]);
+    }
   }
   evaluate_batch(problem, parents, 0, n, pool);
   std::size_t evaluations = n;

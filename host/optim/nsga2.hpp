@@ -20,6 +20,11 @@ struct Nsga2Options {
   OperatorSet operators = OperatorSet::canonical;
   CanonicalParams canonical;
   GamultiobjParams gamultiobj;
+  // The first min(2^n, population / 4) individuals of the initial population are corners of the
+  // box (corner k takes the upper bound of variable j where bit j of k is set) instead of uniform
+  // draws: fronts of box-bounded problems often end on the bounds, and a uniform start reaches
+  // them only by chance.
+  bool corners = false;
 };
 
 // Empty when the options are usable, else a message naming the bad option.

@@ -31,6 +31,15 @@ nlohmann::json run_json(const TuneConfig& c, const TuneResult& r) {
       {"gen", o.generations},
       {"threads", c.threads},
       {"archive_size", c.archive_size},
+      {"corners", o.corners},
+      {"restarts", c.restarts},
+      {"refinement",
+       {{"rounds", c.refinement.rounds},
+        {"children_per_round", c.refinement.children_per_round},
+        {"sigma_start", c.refinement.sigma_start},
+        {"sigma_end", c.refinement.sigma_end},
+        {"ends_share", c.refinement.ends_share},
+        {"boundary_probability", c.refinement.boundary_probability}}},
       {"front", c.archive_size > 0 ? "external archive of every feasible non-dominated candidate evaluated, "
                                      "thinned by crowding distance to archive_size"
                                    : "feasible first front of the final population"},
@@ -64,7 +73,8 @@ nlohmann::json run_json(const TuneConfig& c, const TuneResult& r) {
         {"limits", {d.limits.out_min, d.limits.out_max}},
         {"convention",
          "margins of the sampled loop as deployed: ZOH plant, delay_samples of computation delay, "
-         "quantised coefficients; stability from the discrete closed loop's eigenvalues"}};
+         "quantised coefficients; stability of the discrete closed loop (argument principle on the unit circle, "
+         "eigenvalues where it is not conclusive)"}};
   }
   if (o.operators == optim::OperatorSet::gamultiobj) {
     cfg["cr"] = o.gamultiobj.crossover_fraction;

@@ -103,6 +103,10 @@ std::string finalise_config(TuneConfig& c) {
     if (!c.eval.approx.split_integer) return "--approx discrete needs the integer split (drop --no-split)";
   }
   if (c.archive_size == 1) return "--archive must be 0 (final population's front) or >= 2";
+  if (c.restarts < 1) return "--restarts must be >= 1";
+  if (c.restarts > 1 && c.archive_size == 0) return "--restarts needs the archive (--archive >= 2)";
+  if (c.refinement.rounds > 0 && c.archive_size == 0) return "--refine needs the archive (--archive >= 2)";
+  if (const auto msg = optim::check_options(c.refinement); !msg.empty()) return "--refine-sigma: " + msg;
   const auto& k = c.constraints;
   if (k.max_ms && !(std::isfinite(*k.max_ms) && *k.max_ms > 1.0)) return "--max-ms must be finite and > 1";
   if (k.min_gm_db && !std::isfinite(*k.min_gm_db)) return "--min-gm-db must be finite";

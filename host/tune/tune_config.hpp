@@ -11,6 +11,7 @@
 #include "host/design/controller.hpp"
 #include "host/design/evaluate.hpp"
 #include "host/design/plant.hpp"
+#include "host/optim/front_refinement.hpp"
 #include "host/optim/nsga2.hpp"
 #include "host/tune/avr_problem.hpp"
 
@@ -33,7 +34,13 @@ struct TuneConfig {
   std::size_t threads = 1;
   // Size of the external archive that pareto.csv and the per-generation hypervolume come from
   // (optim/archive.hpp); 0: the final population's feasible first front instead.
-  std::size_t archive_size = 200;
+  std::size_t archive_size = 0;
+  // Independent NSGA-II runs in sequence (one random stream), all feeding the archive: the union
+  // of short runs varies less from seed to seed than one long run.
+  std::size_t restarts = 1;
+  // Rounds of local refinement of the archive after the NSGA-II generations (optim/front_refinement.hpp);
+  // needs the archive.
+  optim::FrontRefinementOptions refinement;
 
   static optim::Nsga2Options paper_nsga2_options();
 };

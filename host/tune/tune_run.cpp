@@ -7,6 +7,7 @@
 
 #include "host/optim/archive.hpp"
 #include "host/optim/front.hpp"
+#include "host/optim/front_refinement.hpp"
 #include "host/optim/hypervolume.hpp"
 #include "host/optim/make_random_source.hpp"
 #include "host/optim/thread_pool.hpp"
@@ -62,11 +63,30 @@ TuneResult run_tune(const TuneConfig& c, const ProgressFn& progress) {
     result.hypervolume_per_generation.push_back(hv);
     if (progress) {
       const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      progress({g.generation, c.nsga2.generations, g.evaluations, el, hv});
+      progress({g.generation, c.nsga2.generations + (archive ? c.refinement.rounds : 0), g.evaluations, el, hv});
     }
   };
-  const auto r = optim::run_nsga2(problem, c.nsga2, *rng, pool, observer);
+  // Restarts continue the same random stream and feed the same archive.
+  optim::Nsga2Result r = optim::run_nsga2(problem, c.nsga2, *rng, pool, observer);
+  std::size_t nsga2_evaluations = r.evaluations;
+  for (std::size_t k = 1; k < c.restarts; ++k) {
+    r = optim::run_nsga2(problem, c.nsga2, *rng, pool, observer);
+    nsga2_evaluations += r.evaluations;
+  }
+  r.evaluations = nsga2_evaluations;
   result.evaluations = r.evaluations;
+  if (archive && c.refinement.rounds > 0) {
+    result.evaluations += optim::refine_front(problem, *archive, c.refinement, *rng, pool,
+                                              [&](std::size_t round, std::size_t) {
+      const double hv = hv_of_minimised(all_points(archive->members()));
+      result.hypervolume_per_generation.push_back(hv);
+      if (progress) {
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        progress({c.nsga2.generations + round, c.nsga2.generations + c.refinement.rounds,
+                  r.evaluations + round * c.refinement.children_per_round, el, hv});
+      }
+    });
+  }
 
   std::vector<std::vector<double>> xs;
   const optim::Population& source = archive ? archive->members() : r.population;

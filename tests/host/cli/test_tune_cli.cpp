@@ -61,8 +61,8 @@ TEST(CliTune, SameSeedByteIdenticalAcrossRunsAndThreads) {
 // operators) with the crossover fraction 0.2 of the paper's sweep: the front dominates A1, B1, C1.
 TEST(CliTune, PaperSettingsFrontDominatesTable1Fopid) {
   const fs::path d = scratch() / "paper";
-  const auto r = run("tune --controller fopid --rng henon --operators gamultiobj --pop 200 --gen 150 "
-                     "--seed 0 --cr 0.2 --approx exact --threads 2 --quiet --out " + d.string());
+  const auto r = run("tune --preset paper --controller fopid --rng henon --operators gamultiobj --pop 200 "
+                     "--gen 150 --seed 0 --cr 0.2 --approx exact --threads 2 --quiet --out " + d.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(d / "run.json"));
   ASSERT_EQ(j["paper_table1"].size(), 3u);
@@ -215,4 +215,31 @@ TEST(CliStudy, WritesStatisticsAndBoxPlot) {
   EXPECT_EQ(j["pairwise"].size(), 3u);
   EXPECT_TRUE(fs::exists(d / "study_box.png"));
   EXPECT_TRUE(fs::exists(d / "study.csv"));
+}
+
+// The tuner's defaults against --preset paper: what each records in run.json, and the default
+// preset's machinery (archive, corner start, refinement) byte-identical across thread counts.
+TEST(CliTune, DefaultPresetAndPaperPreset) {
+  const fs::path d = scratch();
+  const std::string small = " --pop 40 --gen 10 --elite 6 --seed 4 --quiet --out ";
+  const auto a = run("tune --threads 1" + small + (d / "pa").string());
+  const auto b = run("tune --threads 2" + small + (d / "pb").string());
+  const auto p = run("tune --preset paper --threads 2" + small + (d / "pp").string());
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  ASSERT_EQ(p.code, 0) << p.err;
+  EXPECT_EQ(slurp(d / "pa" / "pareto.csv"), slurp(d / "pb" / "pareto.csv"));
+  const auto ja = nlohmann::json::parse(slurp(d / "pa" / "run.json"));
+  const auto jp = nlohmann::json::parse(slurp(d / "pp" / "run.json"));
+  EXPECT_EQ(ja["config"]["archive_size"], 200);
+  EXPECT_EQ(ja["config"]["refinement"]["rounds"], 17);
+  EXPECT_EQ(ja["config"]["corners"], true);
+  EXPECT_DOUBLE_EQ(ja["config"]["cr"].get<double>(), 0.2);
+  EXPECT_EQ(ja["evaluations"], 40 + 10 * 34 + 17 * 40);
+  EXPECT_EQ(ja["hypervolume"]["per_generation"].size(), 11u + 17u);
+  EXPECT_EQ(jp["config"]["archive_size"], 0);
+  EXPECT_EQ(jp["config"]["refinement"]["rounds"], 0);
+  EXPECT_EQ(jp["config"]["corners"], false);
+  EXPECT_DOUBLE_EQ(jp["config"]["cr"].get<double>(), 0.8);
+  EXPECT_EQ(jp["evaluations"], 40 + 10 * 34);
 }

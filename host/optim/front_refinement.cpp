@@ -1,0 +1,68 @@
+#include "host/optim/front_refinement.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "host/optim/batch_evaluate.hpp"
+
+namespace fopid::optim {
+
+std::string check_options(const FrontRefinementOptions& o) {
+  if (o.rounds > 0 && o.children_per_round < 1) return "refinement needs at least one child per round";
+  if (!(o.sigma_start > 0.0) || !std::isfinite(o.sigma_start)) return "refinement sigma_start must be finite and > 0";
+  if (!(o.ends_share >= 0.0 && o.ends_share <= 1.0)) return "refinement ends_share must be in [0, 1]";
+  if (!(o.sigma_end > 0.0) || !(o.sigma_end <= o.sigma_start)) {
+    return "refinement sigma_end must be in (0, sigma_start]";
+  }
+  return {};
+}
+
+std::size_t refine_front(const Problem& problem, ParetoArchive& archive, const FrontRefinementOptions& o,
+                         RandomSource& rng, ThreadPool& pool, const RefinementObserver& observer) {
+  if (const auto msg = check_options(o); !msg.empty()) throw std::invalid_argument(msg);
+  const auto& lo = problem.lower_bounds();
+  const auto& hi = problem.upper_bounds();
+  const std::size_t dim = problem.dimension();
+  Population children(o.children_per_round, dim, problem.objective_count());
+  std::size_t evaluations = 0;
+  for (std::size_t r = 0; r < o.rounds; ++r) {
+    const Population& front = archive.members();
+    if (front.size() == 0) break;
+    const double t = o.rounds > 1 ? static_cast<double>(r) / static_cast<double>(o.rounds - 1) : 0.0;
+    const double sigma = o.sigma_start * std::pow(o.sigma_end / o.sigma_start, t);
+    const std::size_t nobj = front.objective_count();
+    std::vector<std::size_t> ends(nobj, 0);
+    for (std::size_t m = 0; m < nobj; ++m) {
+      for (std::size_t i = 1; i < front.size(); ++i) {
+        if (front.f(i)[m] < front.f(ends[m])[m]) ends[m] = i;
+      }
+    }
+    const auto n_ends = static_cast<std::size_t>(std::lround(o.ends_share * static_cast<double>(o.children_per_round)));
+    for (std::size_t k = 0; k < o.children_per_round; ++k) {
+      const std::size_t p = k < n_ends ? ends[k % nobj] : (k - n_ends) % front.size();
+      const auto parent = front.x(p);
+      auto x = children.x(k);
+      // One variable per child: along the front a step in one variable succeeds far more often
+      // than a step in all of them at once.
+      std::copy(parent.begin(), parent.end(), x.begin());
+      const std::size_t j = rng.index(dim);
+      const double step = sigma * (hi[j] - lo[j]) * rng.normal();
+      // Boundary mutation (Michalewicz): fronts of box-bounded problems often end on a bound.
+      if (rng.uniform() < o.boundary_probability) {
+        x[j] = step > 0.0 ? hi[j] : lo[j];
+      } else {
+        x[j] = std::clamp(parent[j] + step, lo[j], hi[j]);
+      }
+    }
+    evaluate_batch(problem, children, 0, children.size(), pool);
+    evaluations += children.size();
+    archive.offer(children);
+    if (observer) observer(r + 1, children.size());
+  }
+  return evaluations;
+}
+
+}  // namespace fopid::optim

@@ -1,0 +1,44 @@
+#pragma once
+// Local refinement of an archived front: rounds of Gaussian perturbations of the archive's own
+// members, each child offered back to the archive. NSGA-II spreads its evaluations over the whole
+// population, most of which is dominated once the front has formed; perturbing the non-dominated
+// members directly spends them where the front is, and clipping to the box lands children on
+// the bounds, where the AVR front's high-crossover end lies (kd and mu at their upper bounds).
+//
+// Round r of R (r = 0 .. R-1) perturbs every variable by sigma_r * (upper - lower) * N(0, 1),
+// sigma_r geometric from sigma_start to sigma_end, then clips to the box. A share `ends_share` of
+// each round's children have one of the front's ends as parent (the member best in objective m,
+// m cycled): the ends bound the hypervolume and the crowding distance keeps only one member there,
+// so uniform parent choice would give them one child per round. The other children have the
+// archive members as parents in admission order, cycled, so that every part of the front gets its
+// share. All draws happen on the calling thread in a fixed order.
+#include <cstddef>
+#include <functional>
+
+#include "host/optim/archive.hpp"
+#include "host/optim/problem.hpp"
+#include "host/optim/random_source.hpp"
+#include "host/optim/thread_pool.hpp"
+
+namespace fopid::optim {
+
+struct FrontRefinementOptions {
+  std::size_t rounds = 0;  // 0: no refinement
+  std::size_t children_per_round = 200;
+  double sigma_start = 0.05;  // fraction of each variable's box width
+  double sigma_end = 0.002;
+  double ends_share = 0.5;
+  double boundary_probability = 0.1;
+};
+
+// Empty when usable, else a message naming the bad option.
+std::string check_options(const FrontRefinementOptions& options);
+
+// Called after every round with the round number (1-based) and the evaluations of that round.
+using RefinementObserver = std::function<void(std::size_t round, std::size_t evaluations)>;
+
+// Returns the number of evaluations. Does nothing when the archive is empty.
+std::size_t refine_front(const Problem& problem, ParetoArchive& archive, const FrontRefinementOptions& options,
+                         RandomSource& rng, ThreadPool& pool, const RefinementObserver& observer = {});
+
+}  // namespace fopid::optim
