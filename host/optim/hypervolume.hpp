@@ -11,4 +11,10 @@ using Point2 = std::array<double, 2>;
 
 double hypervolume_2d(std::vector<Point2> points, Point2 reference);
 
+// Same for three objectives: the volume of the union of boxes [f1, r1] x [f2, r2] x [f3, r3].
+// Slicing along f3: between consecutive f3 values the section is the 2-D hypervolume of the
+// points at or below the slice, O(N^2 log N). No approximation.
+using Point3 = std::array<double, 3>;
+double hypervolume_3d(std::vector<Point3> points, Point3 reference);
+
 }  // namespace fopid::optim

@@ -1,5 +1,6 @@
 // This NSGA-II against pagmo2's nsga2 (2.18) with the same budget (pop 200, 150 generations,
-// 30 200 evaluations), the same operators' parameters and the same problem code, over 10 seeds:
+// 30 200 evaluations), the same operators' parameters and the same problem code, over 10 seeds
+// (and, for the AVR problem, pagmo2's MOEA/D at the same budget):
 // median final hypervolume and median wall time of each, side by side.
 //  - ZDT1 (n = 30): HV(1.1, 1.1) of the first front; both in canonical form (SBX + polynomial).
 //    Parameters: pagmo's defaults (cr 0.95, eta_c 10, m 1/n, eta_m 50) for both, and ours with
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <pagmo/algorithms/moead.hpp>
 #include <pagmo/algorithms/nsga2.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
@@ -88,6 +90,22 @@ Outcome run_pagmo(const optim::Problem& p, double cr, double eta_c, double m, do
   return {optim::hypervolume_2d(nondominated(pts), ref), wall};
 }
 
+// pagmo2's MOEA/D (Tchebycheff decomposition, DE operators, its defaults) at the same budget:
+// 150 generations of a population of 200.
+Outcome run_pagmo_moead(const optim::Problem& p, unsigned seed, optim::Point2 ref) {
+  const auto t0 = std::chrono::steady_clock::now();
+  pagmo::problem prob{PagmoAdapter{&p}};
+  pagmo::population pop{prob, 200u, seed};
+  pagmo::algorithm algo{pagmo::moead(150u, "grid", "tchebycheff", 20u, 1.0, 0.5, 20.0, 0.9, 2u, true, seed)};
+  pop = algo.evolve(pop);
+  const double wall = seconds_since(t0);
+  std::vector<optim::Point2> pts;
+  for (const auto& f : pop.get_f()) {
+    if (f[0] < 1e3) pts.push_back({f[0], f[1]});
+  }
+  return {optim::hypervolume_2d(nondominated(pts), ref), wall};
+}
+
 void report(benchmark::State& state, std::vector<Outcome> runs) {
   std::vector<double> hv, wall;
   for (const auto& r : runs) {
@@ -138,7 +156,9 @@ void BM_Avr(benchmark::State& state) {
   for (auto _ : state) {
     std::vector<Outcome> runs;
     for (unsigned s = 1; s <= kSeeds; ++s) {
-      if (who == 1) {
+      if (who == 3) {
+        runs.push_back(run_pagmo_moead(p, s, {0.0, 0.0}));
+      } else if (who == 1) {
         runs.push_back(run_pagmo(p, 0.95, 10.0, 0.2, 50.0, s, {0.0, 0.0}));
       } else {
         optim::Nsga2Options o;
@@ -148,11 +168,12 @@ void BM_Avr(benchmark::State& state) {
     }
     report(state, runs);
   }
-  state.SetLabel(who == 1   ? "pagmo2 nsga2 (penalty, cr .95 eta_c 10 eta_m 50)"
+  state.SetLabel(who == 3   ? "pagmo2 moead (penalty, tchebycheff, its defaults)"
+                 : who == 1 ? "pagmo2 nsga2 (penalty, cr .95 eta_c 10 eta_m 50)"
                  : who == 0 ? "fopid_optim (constraint-domination, cr .95 eta_c 10 eta_m 50)"
                             : "fopid_optim (constraint-domination, Deb pc .9 eta_c 20 eta_m 20)");
 }
-BENCHMARK(BM_Avr)->Arg(0)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Avr)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

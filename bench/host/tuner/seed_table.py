@@ -1,0 +1,127 @@
+#!/usr/bin/env python3
+"""Hypervolume of `fopid-tune tune` fronts over seeds, per setting and problem, against the best
+known front of each problem.
+
+Hypervolume: area dominated in the (wgc_rad_s, pm_deg) plane, both maximised, reference (0, 0),
+computed here from pareto.csv (exact 2-D sweep), so the table does not rely on the tool's own
+figure. Best known: the union of every front this script produced, long runs included
+(pop 1000 x 600 generations of gamultiobj Cr 0.2 with an archive of 2000 and 100 refinement
+rounds, and of the canonical operators), reduced to its non-dominated points.
+
+Usage: seed_table.py --tune build/release/bin/fopid-tune --out DIR [--seeds 10] [--threads 2]
+Writes DIR/seed_table.md and DIR/seed_table.json; runs live under DIR/runs.
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+
+PROBLEMS = {
+    "FOPID": [],
+    "PID": ["--controller", "pid"],
+    "FOPID deployed (float32, 1 ms, noise cap 1000)": [
+        "--approx", "discrete", "--realization", "float32", "--ts", "1e-3", "--max-noise-gain", "1000"],
+}
+SETTINGS = {
+    "defaults": [],
+    "paper (gamultiobj, Cr 0.8)": ["--preset", "paper"],
+    "paper, Cr 0.2": ["--preset", "paper", "--cr", "0.2"],
+    "paper, canonical (SBX + PM)": ["--preset", "paper", "--operators", "canonical"],
+}
+LONG = {
+    "long gamultiobj Cr 0.2 + refinement": ["--pop", "1000", "--gen", "600", "--cr", "0.2", "--archive", "2000",
+                                            "--refine", "100"],
+    "long canonical": ["--preset", "paper", "--operators", "canonical", "--pop", "1000", "--gen", "600",
+                       "--archive", "2000"],
+}
+
+
+def front(path):
+    with open(path) as f:
+        return [(float(r["wgc_rad_s"]), float(r["pm_deg"])) for r in csv.DictReader(f)]
+
+
+def nondominated(points):
+    pts = sorted(set(points), key=lambda p: (-p[0], -p[1]))
+    out, best_pm = [], float("-inf")
+    for w, pm in pts:
+        if pm > best_pm:
+            out.append((w, pm))
+            best_pm = pm
+    return out
+
+
+def hypervolume(points):
+    # Ascending wgc (then descending PM): the strip from the previous point's wgc to this one's is
+    # covered up to the best PM among this and every later (higher-wgc) point.
+    area = 0.0
+    pts = sorted(p for p in nondominated(points) if p[0] > 0 and p[1] > 0)
+    prev_w = 0.0
+    for i, (w, pm) in enumerate(pts):
+        area += (w - prev_w) * max(p[1] for p in pts[i:])
+        prev_w = w
+    return area
+
+
+def run(tune, out, args, threads):
+    if not os.path.exists(os.path.join(out, "pareto.csv")):
+        cmd = [tune, "tune", "--threads", str(threads), "--quiet", "--out", out] + args
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    return front(os.path.join(out, "pareto.csv"))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--tune", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--seeds", type=int, default=10)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--no-long", action="store_true", help="skip the long runs (best known = union of the rest)")
+    a = ap.parse_args()
+    os.makedirs(os.path.join(a.out, "runs"), exist_ok=True)
+    result = {}
+    for pname, pargs in PROBLEMS.items():
+        tag = "".join(c for c in pname.split(" (")[0] if c.isalnum())
+        union = []
+        rows = {}
+        for sname, sargs in SETTINGS.items():
+            stag = "".join(c for c in sname if c.isalnum())
+            hvs = []
+            for seed in range(1, a.seeds + 1):
+                f = run(a.tune, os.path.join(a.out, "runs", f"{tag}_{stag}_{seed}"), pargs + sargs + ["--seed", str(seed)],
+                        a.threads)
+                union += f
+                hvs.append(hypervolume(f))
+            rows[sname] = hvs
+            print(pname, sname, [round(h) for h in hvs], file=sys.stderr)
+        long_hv = {}
+        if not a.no_long:
+            for lname, largs in LONG.items():
+                ltag = "".join(c for c in lname if c.isalnum())
+                f = run(a.tune, os.path.join(a.out, "runs", f"{tag}_{ltag}"), pargs + largs + ["--seed", "1"], a.threads)
+                union += f
+                long_hv[lname] = hypervolume(f)
+        best = hypervolume(union)
+        result[pname] = {"best_known": best, "long_runs": long_hv, "settings": rows}
+    with open(os.path.join(a.out, "seed_table.json"), "w") as f:
+        json.dump(result, f, indent=2)
+    md = []
+    for pname, r in result.items():
+        md.append(f"**{pname}**: best known {r['best_known']:,.0f} rad/s*deg"
+                  + "".join(f"; {k} {v:,.0f}" for k, v in r["long_runs"].items()))
+        md.append("")
+        md.append(f"| settings | seeds 1..{a.seeds} | min | min / best known |")
+        md.append("|---|---|---|---|")
+        for sname, hvs in r["settings"].items():
+            md.append(f"| {sname} | {', '.join(f'{h:,.0f}' for h in hvs)} | {min(hvs):,.0f} | "
+                      f"{100 * min(hvs) / r['best_known']:.1f} % |")
+        md.append("")
+    with open(os.path.join(a.out, "seed_table.md"), "w") as f:
+        f.write("\n".join(md))
+    print("\n".join(md))
+
+
+if __name__ == "__main__":
+    main()
