@@ -1,10 +1,12 @@
 # fopid_optim: the multi-objective optimiser (NSGA-II, random sources, quality indicators).
 # Knows nothing about the AVR problem.
 add_library(fopid_optim STATIC
+  archive.cpp
   batch_evaluate.cpp
   canonical_operators.cpp
   crowding.cpp
   front.cpp
+  front_refinement.cpp
   gamultiobj_operators.cpp
   henon_source.cpp
   hypervolume.cpp

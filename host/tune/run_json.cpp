@@ -1,5 +1,7 @@
 #include "host/tune/run_json.hpp"
 
+#include <string>
+
 #include "host/design/fractional.hpp"
 #include "host/tune/paper_table1.hpp"
 
@@ -28,6 +30,19 @@ nlohmann::json run_json(const TuneConfig& c, const TuneResult& r) {
       {"pop", o.population},
       {"gen", o.generations},
       {"threads", c.threads},
+      {"archive_size", c.archive_size},
+      {"corners", o.corners},
+      {"restarts", c.restarts},
+      {"refinement",
+       {{"rounds", c.refinement.rounds},
+        {"children_per_round", c.refinement.children_per_round},
+        {"sigma_start", c.refinement.sigma_start},
+        {"sigma_end", c.refinement.sigma_end},
+        {"ends_share", c.refinement.ends_share},
+        {"boundary_probability", c.refinement.boundary_probability}}},
+      {"front", c.archive_size > 0 ? "external archive of every feasible non-dominated candidate evaluated, "
+                                     "thinned by crowding distance to archive_size"
+                                   : "feasible first front of the final population"},
       {"lower_bounds", c.lower},
       {"upper_bounds", c.upper},
       {"approx", design::to_string(c.eval.approx.method)},
@@ -58,7 +73,8 @@ nlohmann::json run_json(const TuneConfig& c, const TuneResult& r) {
         {"limits", {d.limits.out_min, d.limits.out_max}},
         {"convention",
          "margins of the sampled loop as deployed: ZOH plant, delay_samples of computation delay, "
-         "quantised coefficients; stability from the discrete closed loop's eigenvalues"}};
+         "quantised coefficients; stability of the discrete closed loop (argument principle on the unit circle, "
+         "eigenvalues where it is not conclusive)"}};
   }
   if (o.operators == optim::OperatorSet::gamultiobj) {
     cfg["cr"] = o.gamultiobj.crossover_fraction;
@@ -98,8 +114,9 @@ nlohmann::json run_json(const TuneConfig& c, const TuneResult& r) {
         {"front_reevaluated", front_hypervolume(r.front)},
         {"reference", {0.0, 0.0}},
         {"convention",
-         "area dominated in the (wgc_rad_s, pm_deg) plane, both maximised, reference (0, 0); "
-         "feasible first front; unit rad/s*deg"},
+         std::string("area dominated in the (wgc_rad_s, pm_deg) plane, both maximised, reference (0, 0); ") +
+             (c.archive_size > 0 ? "external archive after each generation" : "feasible first front") +
+             "; unit rad/s*deg"},
         {"per_generation", r.hypervolume_per_generation}}},
       {"paper_table1", table1},
   };

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 
+#include "host/optim/archive.hpp"
 #include "host/optim/front.hpp"
+#include "host/optim/front_refinement.hpp"
 #include "host/optim/hypervolume.hpp"
 #include "host/optim/make_random_source.hpp"
 #include "host/optim/thread_pool.hpp"
@@ -17,6 +20,12 @@ namespace {
 // Objectives are stored negated (minimised); the reference (0, 0) becomes (0, 0) as well.
 double hv_of_minimised(const std::vector<optim::Point2>& pts) {
   return optim::hypervolume_2d(pts, {0.0, 0.0});
+}
+
+std::vector<optim::Point2> all_points(const optim::Population& pop) {
+  std::vector<optim::Point2> pts;
+  for (std::size_t i = 0; i < pop.size(); ++i) pts.push_back({pop.f(i)[0], pop.f(i)[1]});
+  return pts;
 }
 
 }  // namespace
@@ -41,21 +50,49 @@ TuneResult run_tune(const TuneConfig& c, const ProgressFn& progress) {
   if (!rng) throw std::invalid_argument("unknown random source " + c.rng);
   optim::ThreadPool pool(c.threads);
   TuneResult result;
+  std::optional<optim::ParetoArchive> archive;
+  if (c.archive_size > 0) archive.emplace(c.archive_size, problem.dimension(), problem.objective_count());
   const auto observer = [&](const optim::GenerationInfo& g) {
-    const double hv = hv_of_minimised(optim::first_front_points(g.population));
+    double hv = 0.0;
+    if (archive) {
+      archive->offer(g.evaluated);
+      hv = hv_of_minimised(all_points(archive->members()));
+    } else {
+      hv = hv_of_minimised(optim::first_front_points(g.population));
+    }
     result.hypervolume_per_generation.push_back(hv);
     if (progress) {
       const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      progress({g.generation, c.nsga2.generations, g.evaluations, el, hv});
+      progress({g.generation, c.nsga2.generations + (archive ? c.refinement.rounds : 0), g.evaluations, el, hv});
     }
   };
-  const auto r = optim::run_nsga2(problem, c.nsga2, *rng, pool, observer);
+  // Restarts continue the same random stream and feed the same archive.
+  optim::Nsga2Result r = optim::run_nsga2(problem, c.nsga2, *rng, pool, observer);
+  std::size_t nsga2_evaluations = r.evaluations;
+  for (std::size_t k = 1; k < c.restarts; ++k) {
+    r = optim::run_nsga2(problem, c.nsga2, *rng, pool, observer);
+    nsga2_evaluations += r.evaluations;
+  }
+  r.evaluations = nsga2_evaluations;
   result.evaluations = r.evaluations;
+  if (archive && c.refinement.rounds > 0) {
+    result.evaluations += optim::refine_front(problem, *archive, c.refinement, *rng, pool,
+                                              [&](std::size_t round, std::size_t) {
+      const double hv = hv_of_minimised(all_points(archive->members()));
+      result.hypervolume_per_generation.push_back(hv);
+      if (progress) {
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        progress({c.nsga2.generations + round, c.nsga2.generations + c.refinement.rounds,
+                  r.evaluations + round * c.refinement.children_per_round, el, hv});
+      }
+    });
+  }
 
   std::vector<std::vector<double>> xs;
-  for (std::size_t i = 0; i < r.population.size(); ++i) {
-    if (r.population.rank(i) != 0 || r.population.violation(i) > 0.0) continue;
-    const auto x = r.population.x(i);
+  const optim::Population& source = archive ? archive->members() : r.population;
+  for (std::size_t i = 0; i < source.size(); ++i) {
+    if (source.rank(i) != 0 || source.violation(i) > 0.0) continue;
+    const auto x = source.x(i);
     xs.emplace_back(x.begin(), x.end());
   }
   std::sort(xs.begin(), xs.end());
