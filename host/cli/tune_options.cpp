@@ -39,8 +39,9 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
                    "random source: henon (paper; a=1.4, b=0.3, y scaled from [-0.3854, 0.3819]), "
                    "logistic (a=4, x0=0.2027) or prng (mt19937_64)")
         ->capture_default_str();
-    cmd.add_option("--cr", a.cr, "gamultiobj crossover fraction Cr (mutation fraction 1 - Cr)")
-        ->capture_default_str();
+    cmd.add_option("--cr", a.cr,
+                   "gamultiobj crossover fraction Cr (mutation fraction 1 - Cr); default preset 0.2, "
+                   "--preset paper 0.8");
     cmd.add_option("--seed", a.seed,
                    "seed: prng seeds mt19937_64; for henon/logistic 0 is the paper's start and "
                    "S >= 1 a perturbed start on the attractor after 1000 discarded steps")
@@ -52,7 +53,11 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
       ->check(CLI::IsMember({"gamultiobj", "canonical"}))
       ->capture_default_str();
   cmd.add_option("--pop", a.pop, "population size (>= 4)")->capture_default_str();
-  cmd.add_option("--gen", a.gen, "generations (>= 1)")->capture_default_str();
+  if (study) {
+    cmd.add_option("--gen", a.gen, "generations (>= 1)")->capture_default_str();
+  } else {
+    cmd.add_option("--gen", a.gen, "generations (>= 1); default preset 130, --preset paper 150");
+  }
   cmd.add_option("--elite", a.elite, "gamultiobj elite count E (N - E children per generation)")
       ->capture_default_str();
   cmd.add_option("--pareto-fraction", a.pareto_fraction,
@@ -93,17 +98,18 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
     cmd.add_option("--archive", a.archive,
                    "front size: pareto.csv holds every feasible non-dominated candidate evaluated, thinned by "
                    "crowding distance to at most this many (the hypervolume per generation is this archive's); "
-                   "0 = the final population's first front")
-        ->capture_default_str();
-    cmd.add_flag("--corners,!--no-corners", a.corners, "start from the box corners (2^n of them, at most a quarter of --pop) "
-                 "plus uniform draws");
+                   "0 = the final population's first front; default preset 200, --preset paper 0");
+    cmd.add_flag("--corners,!--no-corners", a.corners,
+                 "start from the box corners (2^n of them, at most a quarter of --pop) plus uniform draws; "
+                 "on in the default preset, off in --preset paper");
     cmd.add_option("--restarts", a.restarts,
                    "independent NSGA-II runs of --pop x --gen in sequence, one random stream, one archive")
         ->capture_default_str();
     cmd.add_option("--refine", a.refine,
-                   "rounds of local refinement after the generations: each round perturbs every archive member "
-                   "(Gaussian, clipped to the box) and offers the children back to the archive")
-        ->capture_default_str();
+                   "rounds of front refinement after the generations: --pop children per round, each a Gaussian "
+                   "step in one variable of an archive member (half of them from the front's two ends; with "
+                   "probability 0.1 the variable is set to the bound it steps towards), offered back to the "
+                   "archive; default preset 17, --preset paper 0");
     cmd.add_option("--refine-sigma", a.refine_sigma,
                    "START,END: perturbation standard deviation as a fraction of each variable's range, "
                    "geometric from START (first round) to END (last)")
