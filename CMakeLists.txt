@@ -28,6 +28,7 @@ if(FOPID_TARGET_BOARD STREQUAL "host")
   find_package(Threads REQUIRED)
 
   enable_testing()
+  add_subdirectory(common/hosted)
   add_subdirectory(host)
   add_subdirectory(firmware)
   add_subdirectory(hil)

@@ -68,102 +68,102 @@ constexpr std::uint8_t u8(const Frame& f, const SignalSpec& s) {
 
 constexpr Frame encode(const Measurement& v, std::uint8_t counter) {
   Frame f = detail::blank(kMeasurement);
-  physical_set(f, kMeasurementSignals[2], v.terminal_voltage_pu);
+  physical_set(f, kMeasTerminalVoltage, v.terminal_voltage_pu);
   e2e_protect(f, kMeasurement, counter);
   return f;
 }
 constexpr Frame encode(const FieldCommand& v, std::uint8_t counter) {
   Frame f = detail::blank(kFieldCommand);
-  raw_set(f, kFieldCommandSignals[2], v.state);
-  physical_set(f, kFieldCommandSignals[3], v.field_voltage_pu);
+  raw_set(f, kCmdState, v.state);
+  physical_set(f, kCmdFieldVoltage, v.field_voltage_pu);
   e2e_protect(f, kFieldCommand, counter);
   return f;
 }
 constexpr Frame encode(const SetPoint& v, std::uint8_t counter) {
   Frame f = detail::blank(kSetPoint);
-  raw_set(f, kSetPointSignals[2], v.enable ? 1u : 0u);
-  physical_set(f, kSetPointSignals[3], v.voltage_ref_pu);
+  raw_set(f, kSpEnable, v.enable ? 1u : 0u);
+  physical_set(f, kSpVoltageRef, v.voltage_ref_pu);
   e2e_protect(f, kSetPoint, counter);
   return f;
 }
 constexpr Frame encode(const DesignSelect& v, std::uint8_t counter) {
   Frame f = detail::blank(kDesignSelect);
-  raw_set(f, kDesignSelectSignals[2], v.design_index);
+  raw_set(f, kDsDesignIndex, v.design_index);
   e2e_protect(f, kDesignSelect, counter);
   return f;
 }
 constexpr Frame encode(const Status& v, std::uint8_t counter) {
   Frame f = detail::blank(kStatus);
-  raw_set(f, kStatusSignals[2], v.state);
-  raw_set(f, kStatusSignals[3], v.fault_flags);
-  raw_set(f, kStatusSignals[4], v.bad_frames);
-  raw_set(f, kStatusSignals[5], v.stale_frames);
-  raw_set(f, kStatusSignals[6], v.missed_frames);
-  raw_set(f, kStatusSignals[7], v.overruns);
-  physical_set(f, kStatusSignals[8], static_cast<float>(v.loop_time_us));
+  raw_set(f, kStState, v.state);
+  raw_set(f, kStFaultFlags, v.fault_flags);
+  raw_set(f, kStBadFrames, v.bad_frames);
+  raw_set(f, kStStaleFrames, v.stale_frames);
+  raw_set(f, kStMissedFrames, v.missed_frames);
+  raw_set(f, kStOverruns, v.overruns);
+  physical_set(f, kStLoopTime, static_cast<float>(v.loop_time_us));
   e2e_protect(f, kStatus, counter);
   return f;
 }
 constexpr Frame encode(const Status2& v, std::uint8_t counter) {
   Frame f = detail::blank(kStatus2);
-  raw_set(f, kStatus2Signals[2], v.active_design);
-  raw_set(f, kStatus2Signals[3], v.loop_time_max_us);
-  raw_set(f, kStatus2Signals[4], v.error_frames);
-  raw_set(f, kStatus2Signals[5], v.tx_failures);
-  raw_set(f, kStatus2Signals[6], v.rx_dropped);
-  raw_set(f, kStatus2Signals[7], v.timeouts);
+  raw_set(f, kS2ActiveDesign, v.active_design);
+  raw_set(f, kS2LoopTimeMax, v.loop_time_max_us);
+  raw_set(f, kS2ErrorFrames, v.error_frames);
+  raw_set(f, kS2TxFailures, v.tx_failures);
+  raw_set(f, kS2RxDropped, v.rx_dropped);
+  raw_set(f, kS2Timeouts, v.timeouts);
   e2e_protect(f, kStatus2, counter);
   return f;
 }
 
 constexpr DecodeStatus decode(const Frame& f, Measurement& out) {
   const DecodeStatus s = detail::precheck(f, kMeasurement);
-  if (s == DecodeStatus::ok) out.terminal_voltage_pu = physical_get(f, kMeasurementSignals[2]);
+  if (s == DecodeStatus::ok) out.terminal_voltage_pu = physical_get(f, kMeasTerminalVoltage);
   return s;
 }
 constexpr DecodeStatus decode(const Frame& f, FieldCommand& out) {
   const DecodeStatus s = detail::precheck(f, kFieldCommand);
   if (s == DecodeStatus::ok) {
-    out.state = detail::u8(f, kFieldCommandSignals[2]);
-    out.field_voltage_pu = physical_get(f, kFieldCommandSignals[3]);
+    out.state = detail::u8(f, kCmdState);
+    out.field_voltage_pu = physical_get(f, kCmdFieldVoltage);
   }
   return s;
 }
 constexpr DecodeStatus decode(const Frame& f, SetPoint& out) {
   const DecodeStatus s = detail::precheck(f, kSetPoint);
   if (s == DecodeStatus::ok) {
-    out.enable = raw_get(f, kSetPointSignals[2]) != 0u;
-    out.voltage_ref_pu = physical_get(f, kSetPointSignals[3]);
+    out.enable = raw_get(f, kSpEnable) != 0u;
+    out.voltage_ref_pu = physical_get(f, kSpVoltageRef);
   }
   return s;
 }
 constexpr DecodeStatus decode(const Frame& f, DesignSelect& out) {
   const DecodeStatus s = detail::precheck(f, kDesignSelect);
-  if (s == DecodeStatus::ok) out.design_index = detail::u8(f, kDesignSelectSignals[2]);
+  if (s == DecodeStatus::ok) out.design_index = detail::u8(f, kDsDesignIndex);
   return s;
 }
 constexpr DecodeStatus decode(const Frame& f, Status& out) {
   const DecodeStatus s = detail::precheck(f, kStatus);
   if (s == DecodeStatus::ok) {
-    out.state = detail::u8(f, kStatusSignals[2]);
-    out.fault_flags = detail::u8(f, kStatusSignals[3]);
-    out.bad_frames = detail::u8(f, kStatusSignals[4]);
-    out.stale_frames = detail::u8(f, kStatusSignals[5]);
-    out.missed_frames = detail::u8(f, kStatusSignals[6]);
-    out.overruns = detail::u8(f, kStatusSignals[7]);
-    out.loop_time_us = static_cast<std::uint16_t>(physical_get(f, kStatusSignals[8]));
+    out.state = detail::u8(f, kStState);
+    out.fault_flags = detail::u8(f, kStFaultFlags);
+    out.bad_frames = detail::u8(f, kStBadFrames);
+    out.stale_frames = detail::u8(f, kStStaleFrames);
+    out.missed_frames = detail::u8(f, kStMissedFrames);
+    out.overruns = detail::u8(f, kStOverruns);
+    out.loop_time_us = static_cast<std::uint16_t>(physical_get(f, kStLoopTime));
   }
   return s;
 }
 constexpr DecodeStatus decode(const Frame& f, Status2& out) {
   const DecodeStatus s = detail::precheck(f, kStatus2);
   if (s == DecodeStatus::ok) {
-    out.active_design = detail::u8(f, kStatus2Signals[2]);
-    out.loop_time_max_us = static_cast<std::uint16_t>(raw_get(f, kStatus2Signals[3]));
-    out.error_frames = detail::u8(f, kStatus2Signals[4]);
-    out.tx_failures = detail::u8(f, kStatus2Signals[5]);
-    out.rx_dropped = detail::u8(f, kStatus2Signals[6]);
-    out.timeouts = detail::u8(f, kStatus2Signals[7]);
+    out.active_design = detail::u8(f, kS2ActiveDesign);
+    out.loop_time_max_us = static_cast<std::uint16_t>(raw_get(f, kS2LoopTimeMax));
+    out.error_frames = detail::u8(f, kS2ErrorFrames);
+    out.tx_failures = detail::u8(f, kS2TxFailures);
+    out.rx_dropped = detail::u8(f, kS2RxDropped);
+    out.timeouts = detail::u8(f, kS2Timeouts);
   }
   return s;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The fopid-avr CAN protocol as constexpr tables, mirroring common/can/avr.dbc signal by signal.
-// Signal index constants (kMeasCrc, ...) let codec code address a signal without string lookups.
+// Named signals (kMeasTerminalVoltage, ...) let code address a signal without an index or a string.
 // Every message starts with the E2E header: CRC-8 in byte 0, rolling counter in bits 8..11.
 #include <cstdint>
 
@@ -23,6 +23,7 @@ inline constexpr SignalSpec kMeasurementSignals[] = {
 };
 inline constexpr MessageSpec kMeasurement{"AVR_Measurement", 0x100, 5, Node::plant, Node::ctrl,
                                           1, 0x1101, kMeasurementSignals, 3};
+inline constexpr const SignalSpec& kMeasTerminalVoltage = kMeasurementSignals[2];
 
 // AVR_FieldCommand 0x110, CTRL -> EXC, every control period.
 inline constexpr SignalSpec kFieldCommandSignals[] = {
@@ -33,6 +34,8 @@ inline constexpr SignalSpec kFieldCommandSignals[] = {
 };
 inline constexpr MessageSpec kFieldCommand{"AVR_FieldCommand", 0x110, 4, Node::ctrl, Node::exc,
                                            1, 0x1102, kFieldCommandSignals, 4};
+inline constexpr const SignalSpec& kCmdState = kFieldCommandSignals[2];
+inline constexpr const SignalSpec& kCmdFieldVoltage = kFieldCommandSignals[3];
 
 // AVR_SetPoint 0x120, OPER -> CTRL, 10 Hz.
 inline constexpr SignalSpec kSetPointSignals[] = {
@@ -43,6 +46,8 @@ inline constexpr SignalSpec kSetPointSignals[] = {
 };
 inline constexpr MessageSpec kSetPoint{"AVR_SetPoint", 0x120, 5, Node::oper, Node::ctrl,
                                        100, 0x1103, kSetPointSignals, 4};
+inline constexpr const SignalSpec& kSpEnable = kSetPointSignals[2];
+inline constexpr const SignalSpec& kSpVoltageRef = kSetPointSignals[3];
 
 // AVR_DesignSelect 0x130, OPER -> CTRL, on event.
 inline constexpr SignalSpec kDesignSelectSignals[] = {
@@ -52,6 +57,7 @@ inline constexpr SignalSpec kDesignSelectSignals[] = {
 };
 inline constexpr MessageSpec kDesignSelect{"AVR_DesignSelect", 0x130, 3, Node::oper, Node::ctrl,
                                            0, 0x1104, kDesignSelectSignals, 3};
+inline constexpr const SignalSpec& kDsDesignIndex = kDesignSelectSignals[2];
 
 // AVR_Status 0x140, CTRL -> OPER, 100 Hz. Counters wrap modulo 256.
 inline constexpr SignalSpec kStatusSignals[] = {
@@ -67,6 +73,13 @@ inline constexpr SignalSpec kStatusSignals[] = {
 };
 inline constexpr MessageSpec kStatus{"AVR_Status", 0x140, 8, Node::ctrl, Node::oper,
                                      10, 0x1105, kStatusSignals, 9};
+inline constexpr const SignalSpec& kStState = kStatusSignals[2];
+inline constexpr const SignalSpec& kStFaultFlags = kStatusSignals[3];
+inline constexpr const SignalSpec& kStBadFrames = kStatusSignals[4];
+inline constexpr const SignalSpec& kStStaleFrames = kStatusSignals[5];
+inline constexpr const SignalSpec& kStMissedFrames = kStatusSignals[6];
+inline constexpr const SignalSpec& kStOverruns = kStatusSignals[7];
+inline constexpr const SignalSpec& kStLoopTime = kStatusSignals[8];
 
 // AVR_Status2 0x141, CTRL -> OPER, 10 Hz. Counters wrap modulo 256.
 inline constexpr SignalSpec kStatus2Signals[] = {
@@ -81,6 +94,12 @@ inline constexpr SignalSpec kStatus2Signals[] = {
 };
 inline constexpr MessageSpec kStatus2{"AVR_Status2", 0x141, 8, Node::ctrl, Node::oper,
                                       100, 0x1106, kStatus2Signals, 8};
+inline constexpr const SignalSpec& kS2ActiveDesign = kStatus2Signals[2];
+inline constexpr const SignalSpec& kS2LoopTimeMax = kStatus2Signals[3];
+inline constexpr const SignalSpec& kS2ErrorFrames = kStatus2Signals[4];
+inline constexpr const SignalSpec& kS2TxFailures = kStatus2Signals[5];
+inline constexpr const SignalSpec& kS2RxDropped = kStatus2Signals[6];
+inline constexpr const SignalSpec& kS2Timeouts = kStatus2Signals[7];
 
 inline constexpr const MessageSpec* kAllMessages[] = {&kMeasurement, &kFieldCommand, &kSetPoint,
                                                       &kDesignSelect, &kStatus, &kStatus2};

@@ -50,9 +50,9 @@ constexpr bool within(float x, float lo, float hi) { return finite(x) && x >= lo
 
 // nullptr when valid, otherwise the name of the first offending field.
 constexpr const char* first_invalid_field(const AppConfig& c) {
-  const auto& vt = can::avr::kMeasurementSignals[2];
-  const auto& vf = can::avr::kFieldCommandSignals[3];
-  const auto& vr = can::avr::kSetPointSignals[3];
+  const auto& vt = can::avr::kMeasTerminalVoltage;
+  const auto& vf = can::avr::kCmdFieldVoltage;
+  const auto& vr = can::avr::kSpVoltageRef;
   if (c.period_us < 50 || c.period_us > 1000000) return "period_us";
   if (c.timeout_periods < 1) return "timeout_periods";
   if (c.max_delta_counter < 1 || c.max_delta_counter > 15) return "max_delta_counter";

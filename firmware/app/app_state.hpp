@@ -1,30 +1,19 @@
 #pragma once
-// States and fault causes of the control application, with the numbering used on the bus
-// (AVR_FieldCommand.Cmd_State, AVR_Status.St_State, AVR_Status.St_FaultFlags in avr.dbc).
+// What the control application reports. Its states and fault causes are the bus's
+// (common/can/avr_enums.hpp: Cmd_State, St_State, St_FaultFlags of avr.dbc).
 #include <cstdint>
+
+#include "common/can/avr_enums.hpp"
 
 namespace fopid::fw {
 
-enum class State : std::uint8_t { init = 0, wait_for_measurement = 1, run = 2, fault = 3 };
+using State = can::avr::CtrlState;
+namespace fault = can::avr::fault;
 
 constexpr const char* state_name(State s) {
-  switch (s) {
-    case State::init: return "INIT";
-    case State::wait_for_measurement: return "WAIT_FOR_MEASUREMENT";
-    case State::run: return "RUN";
-    case State::fault: return "FAULT";
-  }
-  return "?";
+  const char* name = can::avr::state_name(s);
+  return name != nullptr ? name : "?";
 }
-
-namespace fault {
-inline constexpr std::uint8_t timeout = 1u << 0;         // no valid measurement for timeout_periods
-inline constexpr std::uint8_t e2e = 1u << 1;             // wrong length, CRC or counter jump
-inline constexpr std::uint8_t out_of_range = 1u << 2;    // a decoded value outside its range
-inline constexpr std::uint8_t non_finite = 1u << 3;      // the controller produced NaN or infinity
-inline constexpr std::uint8_t overrun = 1u << 4;         // loop time over budget or a period skipped
-inline constexpr std::uint8_t invalid_config = 1u << 5;  // configuration or design set rejected at INIT
-}  // namespace fault
 
 // Everything the application reports; counters are 32-bit here and sent modulo 256 on the bus.
 struct AppStatus {

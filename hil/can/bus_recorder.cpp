@@ -8,13 +8,16 @@
 
 namespace fopid::hil {
 
-BatchReader::BatchReader(SocketCan& sock, std::string iface) : sock_(sock), iface_(std::move(iface)) {}
+BatchReader::BatchReader(hosted::SocketCan& sock, std::string iface) : sock_(sock), iface_(std::move(iface)) {}
 
 int BatchReader::read(std::vector<LoggedFrame>& out, int wait_ms, std::string& error) {
   int flags = MSG_DONTWAIT;
   if (wait_ms >= 0) {
     const int ms = wait_ms < 1 ? 1 : wait_ms;
-    if (!sock_.set_receive_timeout_ms(ms, error)) return -1;
+    if (!sock_.set_receive_timeout_ms(ms)) {
+      error = sock_.last_error();
+      return -1;
+    }
     // Blocks (up to SO_RCVTIMEO) for the first frame only, then takes what is queued.
     flags = MSG_WAITFORONE;
   }
@@ -41,7 +44,7 @@ int BatchReader::read(std::vector<LoggedFrame>& out, int wait_ms, std::string& e
     if (msgs[i].msg_len != sizeof(can_frame)) continue;  // CAN FD frames are not on this bus
     LoggedFrame lf;
     lf.iface = iface_;
-    lf.frame = frame_from_kernel(raw[i]);
+    lf.frame = hosted::from_kernel(raw[i]);
     msghdr& h = msgs[i].msg_hdr;
     for (cmsghdr* c = CMSG_FIRSTHDR(&h); c != nullptr; c = CMSG_NXTHDR(&h, c)) {
       if (c->cmsg_level != SOL_SOCKET) continue;

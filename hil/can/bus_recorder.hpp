@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "hil/can/candump_log.hpp"
-#include "hil/can/socketcan.hpp"
+#include "common/hosted/socketcan.hpp"
 
 namespace fopid::hil {
 
@@ -20,7 +20,7 @@ class BatchReader {
   static constexpr unsigned kBatch = 256;
 
   // `sock` must be open; its SO_TIMESTAMP and SO_RXQ_OVFL options are what this reads.
-  explicit BatchReader(SocketCan& sock, std::string iface);
+  explicit BatchReader(hosted::SocketCan& sock, std::string iface);
 
   // Appends up to kBatch frames to `out`. wait_ms < 0: return at once when nothing is queued;
   // otherwise wait up to wait_ms for the first frame. Returns the number of frames appended,
@@ -30,7 +30,7 @@ class BatchReader {
   std::uint32_t kernel_drops() const { return drops_; }
 
  private:
-  SocketCan& sock_;
+  hosted::SocketCan& sock_;
   std::string iface_;
   std::uint32_t drops_ = 0;
 };

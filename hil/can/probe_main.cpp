@@ -9,11 +9,13 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
+#include <memory>
 #include <thread>
 
+#include "common/hosted/atomic_file.hpp"
+#include "common/hosted/command_line.hpp"
+#include "common/hosted/socketcan.hpp"
 #include "hil/can/candump_log.hpp"
-#include "hil/can/socketcan.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"fopid-can-probe: send or record numbered CAN frames through SocketCAN"};
@@ -34,16 +36,10 @@ int main(int argc, char** argv) {
   recv->add_option("--count", count, "number of frames")->check(CLI::Range(1u, 1000000u));
   recv->add_option("--timeout-ms", timeout_ms, "give up after this long without a frame");
   recv->add_option("--out", out_path, "log file")->required();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::fprintf(stderr, "fopid-can-probe: %s\n", e.what());
-    return 2;
-  }
+  if (const auto code = fopid::hosted::parse_command_line(app, argc, argv, "fopid-can-probe")) return *code;
   std::string error;
-  fopid::hil::SocketCan sock;
-  if (!sock.open(iface, error)) {
+  fopid::hosted::SocketCan sock;
+  if (!sock.open(iface, fopid::hosted::OpenOptions{.filters = {}, .timestamps = true, .blocking_send = true}, error)) {
     std::fprintf(stderr, "fopid-can-probe: %s\n", error.c_str());
     return 1;
   }
@@ -56,39 +52,44 @@ int main(int argc, char** argv) {
         f.data[b] = static_cast<std::uint8_t>(k >> (8 * b));
         f.data[b + 4] = static_cast<std::uint8_t>(~(k >> (8 * b)));
       }
-      if (!sock.send(f, error)) {
-        std::fprintf(stderr, "fopid-can-probe: %s\n", error.c_str());
+      if (!sock.send(f)) {
+        std::fprintf(stderr, "fopid-can-probe: %s\n", sock.last_error().c_str());
         return 1;
       }
       if (interval_us > 0) std::this_thread::sleep_for(std::chrono::microseconds(interval_us));
     }
     return 0;
   }
-  const std::string tmp = out_path + ".tmp";
-  std::ofstream out(tmp);
-  if (!out) {
-    std::fprintf(stderr, "fopid-can-probe: cannot write %s\n", tmp.c_str());
+  std::unique_ptr<fopid::hosted::AtomicFile> out;
+  try {
+    out = std::make_unique<fopid::hosted::AtomicFile>(out_path);
+  } catch (const fopid::hosted::FileError& e) {
+    std::fprintf(stderr, "fopid-can-probe: %s\n", e.what());
     return 1;
   }
   unsigned got = 0;
   while (got < count) {
     fopid::can::Frame f;
     std::uint64_t t_us = 0;
-    const auto r = sock.receive(f, static_cast<std::int64_t>(timeout_ms) * 1000, error, &t_us);
-    if (r == fopid::hil::RxResult::error) {
-      std::fprintf(stderr, "fopid-can-probe: %s\n", error.c_str());
+    const auto r = sock.receive(f, static_cast<std::int64_t>(timeout_ms) * 1000, &t_us);
+    if (r == fopid::hosted::RxResult::error) {
+      std::fprintf(stderr, "fopid-can-probe: %s\n", sock.last_error().c_str());
       return 1;
     }
-    if (r == fopid::hil::RxResult::timeout) break;
-    out << fopid::hil::format_candump_line(t_us, iface, f) << '\n';
+    if (r == fopid::hosted::RxResult::timeout) break;
+    out->write(fopid::hil::format_candump_line(t_us, iface, f) + '\n');
     ++got;
   }
-  out.close();
-  std::rename(tmp.c_str(), out_path.c_str());
+  try {
+    out->commit();
+  } catch (const fopid::hosted::FileError& e) {
+    std::fprintf(stderr, "fopid-can-probe: %s\n", e.what());
+    return 1;
+  }
   if (got < count) {
     std::fprintf(stderr, "fopid-can-probe: only %u of %u frames arrived within %u ms\n", got, count, timeout_ms);
     return 1;
   }
-  if (sock.kernel_drops() != 0) std::fprintf(stderr, "fopid-can-probe: kernel dropped %u frames\n", sock.kernel_drops());
+  if (sock.rx_dropped() != 0) std::fprintf(stderr, "fopid-can-probe: kernel dropped %u frames\n", sock.rx_dropped());
   return 0;
 }

@@ -11,13 +11,16 @@
 
 #include <algorithm>
 #include <csignal>
+#include <memory>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "common/hosted/atomic_file.hpp"
+#include "common/hosted/command_line.hpp"
+#include "common/hosted/socketcan.hpp"
 #include "hil/can/bus_recorder.hpp"
 #include "hil/can/candump_log.hpp"
-#include "hil/can/socketcan.hpp"
 
 namespace {
 
@@ -39,13 +42,7 @@ int main(int argc, char** argv) {
   app.add_option("--iface", iface, "CAN interface")->required();
   app.add_option("--out", out_path, "candump -L log to write")->required();
   app.add_option("--batch-ms", batch_ms, "longest pause between two reads, ms")->check(CLI::Range(1, 1000));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::fprintf(stderr, "fopid-bus-record: %s\n", e.what());
-    return 2;
-  }
+  if (const auto code = fopid::hosted::parse_command_line(app, argc, argv, "fopid-bus-record")) return *code;
   struct sigaction sa {};
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
@@ -53,8 +50,8 @@ int main(int argc, char** argv) {
   sigaction(SIGTERM, &sa, nullptr);
 
   std::string error;
-  fopid::hil::SocketCan sock;
-  if (!sock.open(iface, error)) {
+  fopid::hosted::SocketCan sock;
+  if (!sock.open(iface, fopid::hosted::OpenOptions{.filters = {}, .timestamps = true, .blocking_send = true}, error)) {
     std::fprintf(stderr, "fopid-bus-record: %s\n", error.c_str());
     return 1;
   }
@@ -63,12 +60,14 @@ int main(int argc, char** argv) {
   const int queue_bytes = sock.enlarge_receive_queue(8 << 20);
   const double capacity_frames = std::max(16.0, queue_bytes / 1024.0);
 
-  const std::string tmp = out_path + ".tmp";
-  std::FILE* out = std::fopen(tmp.c_str(), "w");
-  if (out == nullptr) {
-    std::fprintf(stderr, "fopid-bus-record: cannot write %s\n", tmp.c_str());
+  std::unique_ptr<fopid::hosted::AtomicFile> log;
+  try {
+    log = std::make_unique<fopid::hosted::AtomicFile>(out_path);
+  } catch (const fopid::hosted::FileError& e) {
+    std::fprintf(stderr, "fopid-bus-record: %s\n", e.what());
     return 1;
   }
+  std::FILE* out = log->stream();
   static char buffer[1 << 20];
   std::setvbuf(out, buffer, _IOFBF, sizeof buffer);
 
@@ -109,13 +108,19 @@ int main(int argc, char** argv) {
     write_batch();
     if (n <= 0) break;
   }
-  const bool written = std::fclose(out) == 0 && std::rename(tmp.c_str(), out_path.c_str()) == 0;
+  // What was logged before a read failure is kept: it shows the bus up to the failure.
+  std::string write_error;
+  try {
+    log->commit();
+  } catch (const fopid::hosted::FileError& e) {
+    write_error = e.what();
+  }
   if (failed) {
     std::fprintf(stderr, "fopid-bus-record: %s\n", error.c_str());
     return 1;
   }
-  if (!written) {
-    std::fprintf(stderr, "fopid-bus-record: cannot write %s\n", out_path.c_str());
+  if (!write_error.empty()) {
+    std::fprintf(stderr, "fopid-bus-record: %s\n", write_error.c_str());
     return 1;
   }
   if (reader.kernel_drops() != 0) {

@@ -53,16 +53,16 @@ bool get_number(const nlohmann::json& j, const char* key, double lo, double hi, 
 }
 
 std::uint32_t all_ones_raw() {
-  return static_cast<std::uint32_t>((std::uint64_t{1} << can::avr::kMeasurementSignals[2].length) - 1u);
+  return static_cast<std::uint32_t>((std::uint64_t{1} << can::avr::kMeasTerminalVoltage.length) - 1u);
 }
 
 // Largest value_pu that the raw signal holds without wrapping.
 double max_raw_pu() {
-  return static_cast<double>(all_ones_raw()) * static_cast<double>(can::avr::kMeasurementSignals[2].factor);
+  return static_cast<double>(all_ones_raw()) * static_cast<double>(can::avr::kMeasTerminalVoltage.factor);
 }
 
 void set_measurement_raw(can::Frame& f, std::uint32_t raw) {
-  can::raw_set(f, can::avr::kMeasurementSignals[2], raw);
+  can::raw_set(f, can::avr::kMeasTerminalVoltage, raw);
 }
 
 }  // namespace
@@ -252,17 +252,17 @@ bool FaultInjector::measurement(std::int64_t k, float v_pu, std::vector<can::Fra
       case FaultType::nan_value:
         if (active_burst(fs, k)) {
           set_measurement_raw(f, all_ones_raw());
-          can::e2e_protect(f, can::avr::kMeasurement, static_cast<std::uint8_t>(can::raw_get(f, can::avr::kMeasurementSignals[1])));
+          can::e2e_protect(f, can::avr::kMeasurement, static_cast<std::uint8_t>(can::raw_get(f, can::avr::kMeasurementSignals[can::avr::kCounterSignal])));
           ++counts_.bad_value;
           touched = true;
         }
         break;
       case FaultType::out_of_range:
         if (active_burst(fs, k)) {
-          const auto& sig = can::avr::kMeasurementSignals[2];
+          const auto& sig = can::avr::kMeasTerminalVoltage;
           const double raw = std::round(fs.value_pu / static_cast<double>(sig.factor));
           set_measurement_raw(f, static_cast<std::uint32_t>(static_cast<std::int64_t>(raw)) & all_ones_raw());
-          can::e2e_protect(f, can::avr::kMeasurement, static_cast<std::uint8_t>(can::raw_get(f, can::avr::kMeasurementSignals[1])));
+          can::e2e_protect(f, can::avr::kMeasurement, static_cast<std::uint8_t>(can::raw_get(f, can::avr::kMeasurementSignals[can::avr::kCounterSignal])));
           ++counts_.bad_value;
           touched = true;
         }
@@ -284,7 +284,7 @@ bool FaultInjector::measurement(std::int64_t k, float v_pu, std::vector<can::Fra
       touched = true;
     }
   }
-  last_counter_ = static_cast<std::uint8_t>(can::raw_get(f, can::avr::kMeasurementSignals[1]));
+  last_counter_ = static_cast<std::uint8_t>(can::raw_get(f, can::avr::kMeasurementSignals[can::avr::kCounterSignal]));
   have_last_ = true;
   if (drop) {
     ++counts_.dropped;

@@ -33,7 +33,7 @@ void AvrPlantSim::set_params(const model::AvrPlantParams& params, double loop_ga
   Eigen::Matrix4d a;
   Eigen::Matrix<double, 4, 2> b;
   continuous_model(params, loop_gain_multiplier, a, b);
-  const ZohModel d = zoh_discretise(a, b, h_s_);
+  const hosted::ZohModel d = hosted::zoh_discretise(a, b, h_s_);
   phi_ = d.phi;
   gamma_ = d.gamma;
 }

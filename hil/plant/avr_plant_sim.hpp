@@ -14,8 +14,8 @@
 // discretisation exact (the clamped input is still constant over the sub-step).
 #include <Eigen/Dense>
 
+#include "common/hosted/zoh.hpp"
 #include "common/model/avr_plant.hpp"
-#include "hil/plant/zoh_discretisation.hpp"
 
 namespace fopid::hil {
 

@@ -1,7 +1,7 @@
 # The SIL runner: scenario files, the plant process on SocketCAN, outputs, orchestration.
-add_library(fopid_hil_runner STATIC scenario.cpp plant_loop.cpp step_metrics.cpp run_report.cpp step_plot.cpp
-  coeff_json.cpp reference_sim.cpp scenario_batch.cpp robustness_study.cpp)
-target_link_libraries(fopid_hil_runner PUBLIC fopid_hil_plant fopid_hil_faults fopid_hil_can fmt::fmt)
+add_library(fopid_hil_runner STATIC scenario.cpp plant_loop.cpp run_report.cpp step_plot.cpp
+  assertions.cpp controller_spec.cpp reference_sim.cpp scenario_batch.cpp robustness_study.cpp)
+target_link_libraries(fopid_hil_runner PUBLIC fopid_hosted fopid_fw_app fopid_hil_plant fopid_hil_faults fopid_hil_can fmt::fmt CLI11::CLI11)
 fopid_warnings(fopid_hil_runner)
 
 add_executable(fopid-hil-plant plant_main.cpp)

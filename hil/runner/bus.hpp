@@ -5,7 +5,7 @@
 #include <string>
 
 #include "common/can/frame.hpp"
-#include "hil/can/socketcan.hpp"
+#include "common/hosted/socketcan.hpp"
 
 namespace fopid::hil {
 
@@ -14,7 +14,7 @@ class Bus {
   virtual bool send(const can::Frame& frame, std::string& error) = 0;
   // Waits up to timeout_us (0: only what is queued now) for one frame. `rx_time_us`, when the bus
   // has one, gets the kernel's receive time (CLOCK_REALTIME); 0 when it has none.
-  virtual RxResult receive(can::Frame& out, std::int64_t timeout_us, std::string& error, std::uint64_t* rx_time_us) = 0;
+  virtual hosted::RxResult receive(can::Frame& out, std::int64_t timeout_us, std::string& error, std::uint64_t* rx_time_us) = 0;
   virtual std::uint32_t kernel_drops() const = 0;
 
  protected:
@@ -26,15 +26,22 @@ class Bus {
 
 class SocketCanBus final : public Bus {
  public:
-  explicit SocketCanBus(SocketCan& sock) : sock_(sock) {}
-  bool send(const can::Frame& frame, std::string& error) override { return sock_.send(frame, error); }
-  RxResult receive(can::Frame& out, std::int64_t timeout_us, std::string& error, std::uint64_t* rx_time_us) override {
-    return sock_.receive(out, timeout_us, error, rx_time_us);
+  explicit SocketCanBus(hosted::SocketCan& sock) : sock_(sock) {}
+  bool send(const can::Frame& frame, std::string& error) override {
+    if (sock_.send(frame)) return true;
+    error = sock_.last_error();
+    return false;
   }
-  std::uint32_t kernel_drops() const override { return sock_.kernel_drops(); }
+  hosted::RxResult receive(can::Frame& out, std::int64_t timeout_us, std::string& error,
+                           std::uint64_t* rx_time_us) override {
+    const hosted::RxResult r = sock_.receive(out, timeout_us, rx_time_us);
+    if (r == hosted::RxResult::error) error = sock_.last_error();
+    return r;
+  }
+  std::uint32_t kernel_drops() const override { return sock_.rx_dropped(); }
 
  private:
-  SocketCan& sock_;
+  hosted::SocketCan& sock_;
 };
 
 }  // namespace fopid::hil

@@ -148,13 +148,13 @@ class Session {
       can::Frame f;
       std::string err;
       std::uint64_t rx_us = 0;
-      const RxResult rr = bus_.receive(f, left_us, err, &rx_us);
-      if (rr == RxResult::error) {
+      const hosted::RxResult rr = bus_.receive(f, left_us, err, &rx_us);
+      if (rr == hosted::RxResult::error) {
         fail(err);
         return;
       }
-      queue_empty = rr == RxResult::timeout;
-      if (rr == RxResult::frame) handle_rx(f, k, rx_us);
+      queue_empty = rr == hosted::RxResult::timeout;
+      if (rr == hosted::RxResult::frame) handle_rx(f, k, rx_us);
     }
   }
 
@@ -171,12 +171,12 @@ class Session {
     while (got < commands) {
       can::Frame f;
       std::string err;
-      const RxResult rr = bus_.receive(f, timeout_us, err, nullptr);
-      if (rr == RxResult::error) {
+      const hosted::RxResult rr = bus_.receive(f, timeout_us, err, nullptr);
+      if (rr == hosted::RxResult::error) {
         fail(err);
         break;
       }
-      if (rr == RxResult::timeout) break;
+      if (rr == hosted::RxResult::timeout) break;
       if (handle_rx(f, k, 0)) {
         ++got;
         continue;
@@ -200,9 +200,9 @@ class Session {
       can::Frame f;
       std::string err;
       std::uint64_t rx_us = 0;
-      const RxResult rr = bus_.receive(f, 0, err, &rx_us);
-      if (rr != RxResult::frame) {
-        if (rr == RxResult::error) fail(err);
+      const hosted::RxResult rr = bus_.receive(f, 0, err, &rx_us);
+      if (rr != hosted::RxResult::frame) {
+        if (rr == hosted::RxResult::error) fail(err);
         return;
       }
       handle_rx(f, k, rx_us);

@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "hil/can/socketcan.hpp"
+#include "common/hosted/atomic_file.hpp"
+#include "common/hosted/command_line.hpp"
+#include "common/hosted/socketcan.hpp"
 #include "hil/runner/plant_loop.hpp"
 #include "hil/runner/run_report.hpp"
 #include "hil/runner/scenario.hpp"
@@ -22,13 +24,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "results directory")->required();
   app.add_option("--reply-timeout-ms", reply_timeout_ms, "lockstep: longest wait for a field command")
       ->check(CLI::Range(1.0, 60000.0));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::fprintf(stderr, "fopid-hil-plant: %s\n", e.what());
-    return 2;
-  }
+  if (const auto code = fopid::hosted::parse_command_line(app, argc, argv, "fopid-hil-plant")) return *code;
   fopid::hil::Scenario s;
   std::string error;
   if (!fopid::hil::load_scenario(scenario_path, s, error)) {
@@ -41,8 +37,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fopid-hil-plant: cannot create %s: %s\n", out_dir.c_str(), ec.message().c_str());
     return 2;
   }
-  fopid::hil::SocketCan sock;
-  if (!sock.open(iface, error)) {
+  fopid::hosted::SocketCan sock;
+  if (!sock.open(iface, fopid::hosted::OpenOptions{.filters = {}, .timestamps = true, .blocking_send = true}, error)) {
     std::fprintf(stderr, "fopid-hil-plant: %s\n", error.c_str());
     return 1;
   }
@@ -55,17 +51,12 @@ int main(int argc, char** argv) {
   opt.reply_timeout_us = static_cast<std::int64_t>(reply_timeout_ms * 1000.0);
   const fopid::hil::PlantRunResult r = fopid::hil::run_plant_loop(s, bus, opt);
   const auto m = fopid::hil::compute_metrics(s, r);
-  std::vector<fopid::hil::AssertionResult> verdicts;
-  try {
-    verdicts = fopid::hil::evaluate_assertions(s, r, m);
-  } catch (const std::exception& e) {
-    verdicts.push_back({"assert", false, std::string("malformed assert block: ") + e.what()});
-  }
+  const std::vector<fopid::hil::AssertionResult> verdicts = fopid::hil::evaluate_assertions(s, r, m);
   const auto j = fopid::hil::metrics_json(s, r, m, verdicts);
   const std::string base = out_dir + "/";
-  if (!fopid::hil::write_file_atomically(base + "trace.csv", fopid::hil::trace_csv(r), error) ||
-      !fopid::hil::write_file_atomically(base + "frames.log", fopid::hil::frames_log(r), error) ||
-      !fopid::hil::write_file_atomically(base + "metrics.json", j.dump(2) + "\n", error)) {
+  if (!fopid::hosted::write_file_atomically(base + "trace.csv", fopid::hil::trace_csv(r), error) ||
+      !fopid::hosted::write_file_atomically(base + "frames.log", fopid::hil::frames_log(r), error) ||
+      !fopid::hosted::write_file_atomically(base + "metrics.json", j.dump(2) + "\n", error)) {
     std::fprintf(stderr, "fopid-hil-plant: %s\n", error.c_str());
     return 1;
   }

@@ -1,22 +1,27 @@
 #pragma once
-// In-process reference of a fault-free lockstep scenario: the same plant simulator, the common
-// runtime controller on the same float32 coefficients, the DBC's quantisation of measurement
-// (2^-22 pu) and field command (0.001 pu, signed) through the common codec, the controller
-// application's set-point rate limiter, command clamp and bumpless start, and the same command
-// delay. No CAN, no processes: what an over-vcan run must reproduce.
+// In-process reference of a lockstep scenario: the plant loop of a SIL run (the same plant
+// simulator, noise, fault injector and frames) against the firmware's application itself
+// (hil/runner/device_under_test.hpp), configured from the scenario's typed controller arguments
+// through the application's own rule (fw::make_app_config) and running the coefficient file's
+// laws in their realisation (float32 or Q31). No CAN, no processes: what an over-vcan run must
+// reproduce, and it cannot drift from the firmware because it is the firmware.
 //
-// Supported controller options (read from the scenario's controller args, as fopid-ctrl reads
-// them): --setpoint-rate, --field-min, --field-max, --design, --derivative error|measurement.
+// Not covered: realtime scenarios (wall-clock timing) and the `silent` fault, which a lockstep
+// controller only notices through its wall-clock idle steps.
 #include <string>
 #include <vector>
 
-#include "hil/runner/coeff_json.hpp"
+#include "common/hosted/coeff_file.hpp"
 #include "hil/runner/plant_loop.hpp"
 #include "hil/runner/scenario.hpp"
 
 namespace fopid::hil {
 
-// Returns false with a message for what the reference cannot simulate (faults, Q31, options).
-bool reference_simulation(const Scenario& s, const CoeffFile& coeffs, std::vector<TraceRow>& out, std::string& error);
+// Returns false with a message for what the reference cannot simulate.
+bool reference_simulation(const Scenario& s, const hosted::CoeffFile& coeffs, std::vector<TraceRow>& out, std::string& error);
+
+// The whole result (trace, frames, the controller as the plant saw it), for callers that need
+// more than the trace; `ok` false with `error` set for what the reference cannot simulate.
+PlantRunResult reference_run(const Scenario& s, const hosted::CoeffFile& coeffs);
 
 }  // namespace fopid::hil

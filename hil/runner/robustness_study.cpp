@@ -4,10 +4,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
+#include "common/hosted/atomic_file.hpp"
 #include "hil/runner/run_report.hpp"
 #include "hil/runner/step_plot.hpp"
 
@@ -21,7 +24,12 @@ std::string design_label(const std::string& coeffs) {
   return stem;
 }
 
+// A metric the run did not determine is null in metrics.json (NaN in memory).
 bool number(const nlohmann::json& j, const char* key, double& out, std::string& error, const std::string& where) {
+  if (j.contains(key) && j[key].is_null()) {
+    out = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
   if (!j.contains(key) || !j[key].is_number()) {
     error = where + ": '" + key + "' missing or not a number";
     return false;
@@ -30,9 +38,9 @@ bool number(const nlohmann::json& j, const char* key, double& out, std::string& 
   return true;
 }
 
-// Metrics that were not reached (-1) print as "-" in the markdown table.
+// Metrics that were not reached (NaN) print as "-" in the markdown table.
 std::string cell(double v, const char* spec) {
-  if (v < 0.0) return "-";
+  if (std::isnan(v)) return "-";
   return fmt::format(fmt::runtime(spec), v);
 }
 
@@ -91,7 +99,7 @@ std::string study_markdown(const std::vector<StudyRow>& rows) {
                      r.overshoot_pct, cell(r.rise_time_s, "{:.3f}"), cell(r.settling_time_s, "{:.2f}"), r.iae,
                      r.ss_error_pu, r.peak_pu, r.cmd_min_pu, r.cmd_max_pu);
   }
-  s += "\n`-`: not reached within the run. Metrics: hil/runner/step_metrics.hpp.\n";
+  s += "\n`-`: not reached within the run. Metrics: common/hosted/step_metrics.hpp.\n";
   return s;
 }
 
@@ -126,9 +134,9 @@ bool write_study(const std::vector<StudyRow>& rows, const std::string& runs_dir,
     error = "cannot create " + out_dir + ": " + ec.message();
     return false;
   }
-  if (!write_file_atomically(out_dir + "/robustness.md", study_markdown(rows), error) ||
-      !write_file_atomically(out_dir + "/robustness.csv", study_csv(rows), error) ||
-      !write_file_atomically(out_dir + "/robustness.json", study_json(rows).dump(2) + "\n", error)) {
+  if (!hosted::write_file_atomically(out_dir + "/robustness.md", study_markdown(rows), error) ||
+      !hosted::write_file_atomically(out_dir + "/robustness.csv", study_csv(rows), error) ||
+      !hosted::write_file_atomically(out_dir + "/robustness.json", study_json(rows).dump(2) + "\n", error)) {
     return false;
   }
   if (!plot) return true;

@@ -2,7 +2,7 @@
 // The robustness study's table: one row per SIL run of a design at a loop-gain multiplier (the
 // paper's x1, 3, 5, 8, 12, 17 on the exciter gain), read from the runs' metrics.json, written as
 // markdown, CSV and JSON, with one gnuplot overlay of the terminal voltage per design.
-// Metrics conventions: hil/runner/step_metrics.hpp (-1 = not reached within the run).
+// Metrics conventions: common/hosted/step_metrics.hpp (NaN, null in JSON = not reached within the run).
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>

@@ -16,6 +16,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "common/hosted/atomic_file.hpp"
+#include "common/hosted/command_line.hpp"
 #include "hil/runner/run_report.hpp"
 #include "hil/runner/scenario.hpp"
 #include "hil/runner/scenario_batch.hpp"
@@ -39,13 +41,7 @@ int main(int argc, char** argv) {
                  "who records the whole bus into bus.log: batched (fopid-bus-record), candump, or none (frames.log stays)")
       ->check(CLI::IsMember({"batched", "candump", "none"}));
   app.add_option("scenarios", paths, "scenario JSON files")->required();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::fprintf(stderr, "fopid-hil-run: %s\n", e.what());
-    return 2;
-  }
+  if (const auto code = fopid::hosted::parse_command_line(app, argc, argv, "fopid-hil-run")) return *code;
   opt.plot = !no_plot;
   opt.bus_log = bus_log == "candump" ? fopid::hil::BatchOptions::BusLog::candump
                 : bus_log == "none"  ? fopid::hil::BatchOptions::BusLog::none
@@ -62,24 +58,19 @@ int main(int argc, char** argv) {
     }
   }
   std::vector<fopid::hil::Scenario> scenarios;
-  for (const auto& p : paths) {
-    fopid::hil::Scenario s;
+  {
     std::string error;
-    if (!fopid::hil::load_scenario(p, s, error, coeffs_dir)) {
+    if (!fopid::hil::load_scenarios(paths, scenarios, error, coeffs_dir)) {
       std::fprintf(stderr, "fopid-hil-run: %s\n", error.c_str());
       return 2;
     }
-    if (access(s.coeffs_path.c_str(), R_OK) != 0) {
-      std::fprintf(stderr, "fopid-hil-run: %s: controller.coeffs '%s' cannot be read\n", p.c_str(), s.coeffs_path.c_str());
+  }
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    if (access(scenarios[i].coeffs_path.c_str(), R_OK) != 0) {
+      std::fprintf(stderr, "fopid-hil-run: %s: controller.coeffs '%s' cannot be read\n", paths[i].c_str(),
+                   scenarios[i].coeffs_path.c_str());
       return 2;
     }
-    for (const auto& other : scenarios) {
-      if (other.name == s.name) {
-        std::fprintf(stderr, "fopid-hil-run: two scenarios are named '%s'\n", s.name.c_str());
-        return 2;
-      }
-    }
-    scenarios.push_back(std::move(s));
   }
   opt.out_dir = fs::absolute(opt.out_dir).lexically_normal().string();
   fopid::hil::BatchResult result;
@@ -94,7 +85,7 @@ int main(int argc, char** argv) {
     summary.push_back({{"scenario", scenarios[i].name}, {"passed", result.passed[i]},
                        {"dir", opt.out_dir + "/" + scenarios[i].name}});
   }
-  if (!fopid::hil::write_file_atomically(opt.out_dir + "/summary.json", summary.dump(2) + "\n", error)) {
+  if (!fopid::hosted::write_file_atomically(opt.out_dir + "/summary.json", summary.dump(2) + "\n", error)) {
     std::fprintf(stderr, "fopid-hil-run: %s\n", error.c_str());
     return 1;
   }

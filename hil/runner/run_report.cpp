@@ -6,42 +6,33 @@
 #include <cstdio>
 #include <fstream>
 
+#include "common/can/avr_enums.hpp"
+
 namespace fopid::hil {
 
-namespace {
-
-// Bit numbering of St_FaultFlags (avr.dbc, CM_ SG_ 320 St_FaultFlags).
-constexpr const char* kFlagNames[] = {"timeout", "e2e", "out_of_range", "non_finite", "overrun", "invalid_config"};
-// Cmd_State / St_State values (avr.dbc VAL_ tables).
-constexpr const char* kStateNames[] = {"INIT", "WAIT_FOR_MEASUREMENT", "RUN", "FAULT"};
-
-double to_double(const nlohmann::json& v) { return v.get<double>(); }
-
-}  // namespace
-
 const char* state_name(int state) {
-  if (state >= 0 && state < 4) return kStateNames[state];
-  return "NONE";
+  const char* name = state >= 0 && state < 256 ? can::avr::state_name(static_cast<std::uint8_t>(state)) : nullptr;
+  return name != nullptr ? name : "NONE";
 }
 
 int state_from_name(const std::string& name) {
-  for (int i = 0; i < 4; ++i) {
-    if (name == kStateNames[i]) return i;
+  for (std::uint8_t i = 0; i < can::avr::kCtrlStateCount; ++i) {
+    if (name == can::avr::state_name(i)) return i;
   }
   return -1;
 }
 
 std::vector<std::string> fault_flag_names(int flags) {
   std::vector<std::string> out;
-  for (int b = 0; b < 6; ++b) {
-    if ((flags >> b) & 1) out.emplace_back(kFlagNames[b]);
+  for (std::uint8_t b = 0; b < can::avr::fault::kBitCount; ++b) {
+    if ((flags >> b) & 1) out.emplace_back(can::avr::fault_flag_name(b));
   }
   return out;
 }
 
 int fault_flag_from_name(const std::string& name) {
-  for (int b = 0; b < 6; ++b) {
-    if (name == kFlagNames[b]) return 1 << b;
+  for (std::uint8_t b = 0; b < can::avr::fault::kBitCount; ++b) {
+    if (name == can::avr::fault_flag_name(b)) return 1 << b;
   }
   return 0;
 }
@@ -68,148 +59,115 @@ ScenarioMetrics compute_metrics(const Scenario& s, const PlantRunResult& r) {
     y.push_back(row.terminal_voltage_pu);
   }
   m.has_step = true;
-  m.step = step_metrics(t, ref, y, t_step, t_end);
+  m.step = hosted::step_metrics(t, ref, y, hosted::StepWindow{.step_time_s = t_step, .end_s = t_end});
   return m;
 }
 
 std::vector<AssertionResult> evaluate_assertions(const Scenario& s, const PlantRunResult& r, const ScenarioMetrics& m) {
   std::vector<AssertionResult> out;
-  const auto& a = s.assertions;
+  const AssertionSpec& a = s.assertions;
   const auto& c = r.ctrl;
 
   out.push_back({"run_completed", r.ok, r.ok ? "" : r.error});
-
-  double lo = s.field_limits.min_pu, hi = s.field_limits.max_pu;
-  if (a.contains("field_cmd_within_pu")) {
-    const auto& l = a["field_cmd_within_pu"];
-    if (l.is_array() && l.size() == 2 && l[0].is_number() && l[1].is_number()) {
-      lo = to_double(l[0]);
-      hi = to_double(l[1]);
-    } else {
-      out.push_back({"field_cmd_within_pu", false, "must be [min, max]"});
-    }
-  }
   {
+    const auto [lo, hi] = a.field_cmd_within_pu.value_or(std::pair{s.field_limits.min_pu, s.field_limits.max_pu});
     const bool ok = c.any_command && c.cmd_min_pu >= lo && c.cmd_max_pu <= hi;
     out.push_back({"field_cmd_within_limits", ok,
                    c.any_command ? fmt::format("commands in [{:.6g}, {:.6g}], limits [{:.6g}, {:.6g}]", c.cmd_min_pu,
                                                c.cmd_max_pu, lo, hi)
                                  : "no valid field command received"});
   }
-
-  for (const auto& [key, spec] : a.items()) {
-    if (key == "field_cmd_within_pu") continue;
-    if (key == "metrics") {
-      for (const auto& [metric, bounds] : spec.items()) {
-        const std::string name = "metrics." + metric;
-        if (!m.has_step) {
-          out.push_back({name, false, "the set-point never changes: no step metrics"});
-          continue;
-        }
-        double v = 0.0;
-        if (metric == "overshoot_pct") v = m.step.overshoot_pct;
-        else if (metric == "rise_time_s") v = m.step.rise_time_s;
-        else if (metric == "settling_time_s") v = m.step.settling_time_s;
-        else if (metric == "iae") v = m.step.iae;
-        else if (metric == "itse") v = m.step.itse;
-        else if (metric == "ss_error") v = m.step.ss_error;
-        else {
-          out.push_back({name, false, "unknown metric"});
-          continue;
-        }
-        bool ok = true;
-        if (bounds.contains("min")) ok = ok && v >= to_double(bounds["min"]);
-        if (bounds.contains("max")) ok = ok && v <= to_double(bounds["max"]);
-        if (bounds.contains("abs_max")) ok = ok && std::abs(v) <= to_double(bounds["abs_max"]);
-        // A metric that could not be determined (negative sentinel) never satisfies a bound.
-        if ((metric == "rise_time_s" || metric == "settling_time_s") && v < 0.0) ok = false;
-        out.push_back({name, ok, fmt::format("{} = {:.6g}, bounds {}", metric, v, bounds.dump())});
-      }
-    } else if (key == "enter") {
-      for (const auto& e : spec) {
-        const std::string st = e.value("state", "");
-        const int want = state_from_name(st);
-        const auto& w = e["between_s"];
-        const double t0 = to_double(w[0]), t1 = to_double(w[1]);
-        double at = -1.0;
-        for (const auto& ch : c.changes) {
-          if (ch.state == want && ch.t_s >= t0 && ch.t_s <= t1) {
-            at = ch.t_s;
-            break;
-          }
-        }
-        bool ok = want >= 0 && at >= 0.0;
-        std::string detail = ok ? fmt::format("entered {} at t = {:.4f} s", st, at)
-                                : fmt::format("no entry into {} within [{}, {}] s", st, t0, t1);
-        if (e.contains("flags")) {
-          for (const auto& fl : e["flags"]) {
-            const int bit = fault_flag_from_name(fl.get<std::string>());
-            if (bit == 0 || (c.fault_flags_seen & bit) == 0) {
-              ok = false;
-              detail += fmt::format("; fault flag '{}' not reported", fl.get<std::string>());
-            }
-          }
-        }
-        out.push_back({"enter." + st, ok, detail});
-      }
-    } else if (key == "state_at") {
-      for (const auto& e : spec) {
-        const double t = to_double(e["t_s"]);
-        const std::string st = e.value("state", "");
-        int state = -1;
-        for (const auto& ch : c.changes) {
-          if (ch.t_s <= t) state = ch.state;
-        }
-        out.push_back({fmt::format("state_at.{}", t), state == state_from_name(st) && state >= 0,
-                       fmt::format("state at t = {} s is {}, expected {}", t, state_name(state), st)});
-      }
-    } else if (key == "never") {
-      for (const auto& st : spec) {
-        const int want = state_from_name(st.get<std::string>());
-        bool seen = false;
-        for (const auto& ch : c.changes) seen = seen || ch.state == want;
-        out.push_back({"never." + st.get<std::string>(), want >= 0 && !seen,
-                       seen ? "state was entered" : "state never entered"});
-      }
-    } else if (key == "controller_counters_min" || key == "controller_counters_max") {
-      const bool is_min = key == "controller_counters_min";
-      for (const auto& [counter, bound] : spec.items()) {
-        std::uint64_t v = 0;
-        bool known = true;
-        if (counter == "bad_frames") v = c.bad_frames;
-        else if (counter == "stale_frames") v = c.stale_frames;
-        else if (counter == "missed_frames") v = c.missed_frames;
-        else if (counter == "overruns") v = c.overruns;
-        else if (counter == "error_frames") v = c.error_frames;
-        else if (counter == "timeouts") v = c.timeouts;
-        else if (counter == "rx_dropped") v = c.rx_dropped;
-        else known = false;
-        const auto b = bound.get<std::uint64_t>();
-        const bool ok = known && (is_min ? v >= b : v <= b);
-        out.push_back({key + "." + counter, ok,
-                       known ? fmt::format("{} = {}, {} {}", counter, v, is_min ? "min" : "max", b) : "unknown counter"});
-      }
-    } else if (key == "fault_flags_seen") {
-      int want = 0;
-      for (const auto& fl : spec) want |= fault_flag_from_name(fl.get<std::string>());
-      out.push_back({"fault_flags_seen", (c.fault_flags_seen & want) == want && want != 0,
-                     fmt::format("seen {}", nlohmann::json(fault_flag_names(c.fault_flags_seen)).dump())});
-    } else if (key == "fault_flags_never") {
-      int bad = 0;
-      for (const auto& fl : spec) bad |= fault_flag_from_name(fl.get<std::string>());
-      out.push_back({"fault_flags_never", (c.fault_flags_seen & bad) == 0,
-                     fmt::format("seen {}", nlohmann::json(fault_flag_names(c.fault_flags_seen)).dump())});
-    } else if (key == "replies_missing_max") {
-      const auto b = spec.get<std::uint64_t>();
-      out.push_back({"replies_missing_max", c.replies_missing <= b, fmt::format("{} missing", c.replies_missing)});
-    } else if (key == "final_terminal_voltage_pu") {
-      const double v = r.trace.empty() ? std::nan("") : r.trace.back().terminal_voltage_pu;
-      const double target = to_double(spec["value"]), tol = to_double(spec["tol"]);
-      out.push_back({"final_terminal_voltage_pu", std::abs(v - target) <= tol,
-                     fmt::format("{:.6g}, expected {} +- {}", v, target, tol)});
-    } else {
-      out.push_back({key, false, "unknown assertion"});
+  // Verdicts in the order of the keys' names, as the file's object lists them.
+  const auto counters = [&](const std::vector<CounterBound>& bounds, bool is_min) {
+    const std::string key = is_min ? "controller_counters_min" : "controller_counters_max";
+    for (const auto& b : bounds) {
+      const std::uint64_t v = b.counter == "bad_frames"      ? c.bad_frames
+                              : b.counter == "stale_frames"  ? c.stale_frames
+                              : b.counter == "missed_frames" ? c.missed_frames
+                              : b.counter == "overruns"      ? c.overruns
+                              : b.counter == "error_frames"  ? c.error_frames
+                              : b.counter == "timeouts"      ? c.timeouts
+                                                             : c.rx_dropped;
+      out.push_back({key + "." + b.counter, is_min ? v >= b.bound : v <= b.bound,
+                     fmt::format("{} = {}, {} {}", b.counter, v, is_min ? "min" : "max", b.bound)});
     }
+  };
+  const auto flag_bits = [](const std::vector<std::string>& names) {
+    int bits = 0;
+    for (const auto& n : names) bits |= fault_flag_from_name(n);
+    return bits;
+  };
+  counters(a.counters_max, false);
+  counters(a.counters_min, true);
+  for (const auto& e : a.enter) {
+    const int want = state_from_name(e.state);
+    double at = -1.0;
+    for (const auto& ch : c.changes) {
+      if (ch.state == want && ch.t_s >= e.from_s && ch.t_s <= e.to_s) {
+        at = ch.t_s;
+        break;
+      }
+    }
+    bool ok = at >= 0.0;
+    std::string detail = ok ? fmt::format("entered {} at t = {:.4f} s", e.state, at)
+                            : fmt::format("no entry into {} within [{}, {}] s", e.state, e.from_s, e.to_s);
+    for (const auto& fl : e.flags) {
+      if ((c.fault_flags_seen & fault_flag_from_name(fl)) == 0) {
+        ok = false;
+        detail += fmt::format("; fault flag '{}' not reported", fl);
+      }
+    }
+    out.push_back({"enter." + e.state, ok, detail});
+  }
+  if (a.fault_flags_never) {
+    out.push_back({"fault_flags_never", (c.fault_flags_seen & flag_bits(*a.fault_flags_never)) == 0,
+                   fmt::format("seen {}", nlohmann::json(fault_flag_names(c.fault_flags_seen)).dump())});
+  }
+  if (a.fault_flags_seen) {
+    const int want = flag_bits(*a.fault_flags_seen);
+    out.push_back({"fault_flags_seen", (c.fault_flags_seen & want) == want,
+                   fmt::format("seen {}", nlohmann::json(fault_flag_names(c.fault_flags_seen)).dump())});
+  }
+  if (a.final_terminal_voltage_pu) {
+    const double v = r.trace.empty() ? std::nan("") : r.trace.back().terminal_voltage_pu;
+    const auto [target, tol] = *a.final_terminal_voltage_pu;
+    out.push_back({"final_terminal_voltage_pu", std::abs(v - target) <= tol,
+                   fmt::format("{:.6g}, expected {} +- {}", v, target, tol)});
+  }
+  for (const auto& b : a.metrics) {
+    const std::string name = "metrics." + b.metric;
+    if (!m.has_step) {
+      out.push_back({name, false, "the set-point never changes: no step metrics"});
+      continue;
+    }
+    const double v = b.metric == "overshoot_pct"     ? m.step.overshoot_pct
+                     : b.metric == "rise_time_s"     ? m.step.rise_time_s
+                     : b.metric == "settling_time_s" ? m.step.settling_time_s
+                     : b.metric == "iae"             ? m.step.iae
+                     : b.metric == "itse"            ? m.step.itse
+                                                     : m.step.steady_state_error;
+    // A metric the run does not determine (NaN) never satisfies a bound.
+    const bool ok = !std::isnan(v) && (!b.min || v >= *b.min) && (!b.max || v <= *b.max) &&
+                    (!b.abs_max || std::abs(v) <= *b.abs_max);
+    out.push_back({name, ok, fmt::format("{} = {:.6g}, bounds {}", b.metric, v, b.as_written)});
+  }
+  for (const auto& st : a.never) {
+    const int want = state_from_name(st);
+    bool seen = false;
+    for (const auto& ch : c.changes) seen = seen || ch.state == want;
+    out.push_back({"never." + st, !seen, seen ? "state was entered" : "state never entered"});
+  }
+  if (a.replies_missing_max) {
+    out.push_back({"replies_missing_max", c.replies_missing <= *a.replies_missing_max,
+                   fmt::format("{} missing", c.replies_missing)});
+  }
+  for (const auto& e : a.state_at) {
+    int state = -1;
+    for (const auto& ch : c.changes) {
+      if (ch.t_s <= e.t_s) state = ch.state;
+    }
+    out.push_back({fmt::format("state_at.{}", e.t_s), state == state_from_name(e.state) && state >= 0,
+                   fmt::format("state at t = {} s is {}, expected {}", e.t_s, state_name(state), e.state)});
   }
   return out;
 }
@@ -225,10 +183,10 @@ nlohmann::json metrics_json(const Scenario& s, const PlantRunResult& r, const Sc
   j["loop_gain_multiplier"] = s.loop_gain_multiplier;
   if (m.has_step) {
     j["step"] = {{"step_time_s", m.step.step_time_s}, {"y0_pu", m.step.y0},
-                 {"reference_pu", m.step.reference}, {"overshoot_pct", m.step.overshoot_pct},
+                 {"reference_pu", m.step.target}, {"overshoot_pct", m.step.overshoot_pct},
                  {"rise_time_s", m.step.rise_time_s}, {"settling_time_s", m.step.settling_time_s},
-                 {"iae", m.step.iae}, {"itse", m.step.itse}, {"ss_error_pu", m.step.ss_error},
-                 {"peak_pu", m.step.peak}};
+                 {"iae", m.step.iae}, {"itse", m.step.itse}, {"ss_error_pu", m.step.steady_state_error},
+                 {"peak_pu", m.step.peak_value}};
   } else {
     j["step"] = nullptr;
   }
@@ -294,27 +252,6 @@ std::string frames_log(const PlantRunResult& r) {
     out += '\n';
   }
   return out;
-}
-
-bool write_file_atomically(const std::string& path, const std::string& text, std::string& error) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      error = "cannot write " + tmp;
-      return false;
-    }
-    out << text;
-    if (!out.good()) {
-      error = "write to " + tmp + " failed";
-      return false;
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    error = "cannot rename " + tmp + " to " + path;
-    return false;
-  }
-  return true;
 }
 
 }  // namespace fopid::hil

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "common/hosted/step_metrics.hpp"
 #include "hil/runner/plant_loop.hpp"
 #include "hil/runner/scenario.hpp"
-#include "hil/runner/step_metrics.hpp"
 
 namespace fopid::hil {
 
@@ -22,7 +22,7 @@ struct AssertionResult {
 // `has_step` false when the set-point never changes.
 struct ScenarioMetrics {
   bool has_step = false;
-  StepMetrics step;
+  hosted::StepMetrics step;
 };
 
 ScenarioMetrics compute_metrics(const Scenario& s, const PlantRunResult& r);
@@ -37,8 +37,6 @@ nlohmann::json metrics_json(const Scenario& s, const PlantRunResult& r, const Sc
 std::string trace_csv(const PlantRunResult& r);
 std::string frames_log(const PlantRunResult& r);
 
-// Writes text to path via path.tmp + rename. Returns false with a message on failure.
-bool write_file_atomically(const std::string& path, const std::string& text, std::string& error);
 
 const char* state_name(int state);
 int state_from_name(const std::string& name);  // -1 when unknown

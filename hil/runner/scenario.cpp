@@ -4,7 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "hil/plant/plant_json.hpp"
+#include "common/hosted/error_text.hpp"
+#include "common/hosted/plant_json.hpp"
 
 namespace fopid::hil {
 
@@ -84,6 +85,12 @@ bool parse_profile(const nlohmann::json& j, SignalProfile& out, const std::strin
   return true;
 }
 
+// The plant file's own reader; its errors become this parser's messages.
+bool parse_plant_json(const nlohmann::json& j, const model::AvrPlantParams& base, model::AvrPlantParams& out,
+                      std::string& error, const std::string& where) {
+  return hosted::as_error_text<hosted::InputError>(error, [&] { out = hosted::plant_from_json(j, base, where); });
+}
+
 bool parse_plant_block(const nlohmann::json& j, const std::string& dir, Scenario& s, std::string& error) {
   const std::string where = "plant";
   if (!j.is_object()) {
@@ -98,7 +105,7 @@ bool parse_plant_block(const nlohmann::json& j, const std::string& dir, Scenario
     error = "plant: give either \"params\" or \"file\", not both";
     return false;
   }
-  if (j.contains("params") && !parse_plant_json(j["params"], s.plant, error, "plant.params")) return false;
+  if (j.contains("params") && !parse_plant_json(j["params"], {}, s.plant, error, "plant.params")) return false;
   if (j.contains("file")) {
     if (!j["file"].is_string()) {
       error = "plant.file must be a path";
@@ -115,7 +122,7 @@ bool parse_plant_block(const nlohmann::json& j, const std::string& dir, Scenario
       error = "plant.file '" + path + "' is not valid JSON";
       return false;
     }
-    if (!parse_plant_json(pj, s.plant, error, path)) return false;
+    if (!parse_plant_json(pj, {}, s.plant, error, path)) return false;
   }
   if (!number(j, "loop_gain_multiplier", 1e-3, 1e3, s.loop_gain_multiplier, where, error)) return false;
   double sub = s.substeps;
@@ -149,23 +156,7 @@ bool parse_plant_block(const nlohmann::json& j, const std::string& dir, Scenario
       if (!number(c, "at_s", 0.0, 1e6, at, w, error)) return false;
       if (c.contains("params")) {
         // A change names only what changes: start from the parameters in force.
-        nlohmann::json merged = nlohmann::json::object();
-        for (const auto& [name, blk] : {std::pair{"amplifier", current.amplifier}, std::pair{"exciter", current.exciter},
-                                         std::pair{"generator", current.generator}, std::pair{"sensor", current.sensor}}) {
-          merged[name] = {{"gain", blk.gain}, {"tau_s", blk.tau_s}};
-        }
-        if (!c["params"].is_object()) {
-          error = w + ".params must be an object";
-          return false;
-        }
-        for (const auto& [name, blk] : c["params"].items()) {
-          if (!blk.is_object() || !merged.contains(name)) {
-            error = w + ".params." + name + " is not a plant block";
-            return false;
-          }
-          for (const auto& [field, v] : blk.items()) merged[name][field] = v;
-        }
-        if (!parse_plant_json(merged, current, error, w + ".params")) return false;
+        if (!parse_plant_json(c["params"], current, current, error, w + ".params")) return false;
       }
       if (!number(c, "loop_gain_multiplier", 1e-3, 1e3, mult, w, error)) return false;
       s.changes.push_back(PlantChange{std::llround(at / s.ts_s), current, mult});
@@ -233,6 +224,7 @@ bool parse_scenario(const nlohmann::json& j, const std::string& source_dir, Scen
       s.controller_args.push_back(x.get<std::string>());
     }
   }
+  if (!parse_controller_args(s.controller_args, s.realtime, s.controller, error)) return false;
   if (j.contains("plant") && !parse_plant_block(j["plant"], source_dir, s, error)) return false;
   double delay = s.delay_samples;
   if (!number(j, "delay_samples", 0, 1, delay, "scenario", error)) return false;
@@ -267,13 +259,7 @@ bool parse_scenario(const nlohmann::json& j, const std::string& source_dir, Scen
       s.faults.push_back(f);
     }
   }
-  if (j.contains("assert")) {
-    if (!j["assert"].is_object()) {
-      error = "scenario.assert must be an object";
-      return false;
-    }
-    s.assertions = j["assert"];
-  }
+  if (j.contains("assert") && !parse_assertions(j["assert"], s.assertions, error)) return false;
   out = std::move(s);
   return true;
 }
@@ -295,6 +281,24 @@ bool load_scenario(const std::string& path, Scenario& out, std::string& error, c
     return false;
   }
   if (!coeffs_dir.empty()) out.coeffs_path = resolve(coeffs_dir, out.coeffs_as_written);
+  return true;
+}
+
+bool load_scenarios(const std::vector<std::string>& paths, std::vector<Scenario>& out, std::string& error,
+                    const std::string& coeffs_dir) {
+  std::vector<Scenario> all;
+  for (const auto& p : paths) {
+    Scenario s;
+    if (!load_scenario(p, s, error, coeffs_dir)) return false;
+    for (const auto& other : all) {
+      if (other.name == s.name) {
+        error = "two scenarios are named '" + s.name + "'";
+        return false;
+      }
+    }
+    all.push_back(std::move(s));
+  }
+  out = std::move(all);
   return true;
 }
 

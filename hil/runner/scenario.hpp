@@ -17,6 +17,9 @@
 //   "noise": {"std_pu": 0.0, "seed": 1},
 //   "faults": [{"type": "bad_crc", "at_s": 1.0}, ...],        see hil/faults/fault_injector.hpp
 //   "assert": {...}                         see hil/runner/assertions.hpp
+//
+// Everything is typed and checked when the file is read (faults, assertions, controller arguments):
+// an unknown key or a malformed value is an error naming the file and the key, before any run.
 // }
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -27,6 +30,8 @@
 #include "hil/faults/fault_injector.hpp"
 #include "hil/plant/avr_plant_sim.hpp"
 #include "hil/plant/signal_profile.hpp"
+#include "hil/runner/assertions.hpp"
+#include "hil/runner/controller_spec.hpp"
 
 namespace fopid::hil {
 
@@ -45,6 +50,7 @@ struct Scenario {
   std::string coeffs_path;
   std::string coeffs_as_written;  // before resolution, for --coeffs-dir
   std::vector<std::string> controller_args;
+  ControllerSpec controller;  // controller_args, typed
   model::AvrPlantParams plant;
   double loop_gain_multiplier = 1.0;
   int substeps = 10;
@@ -58,7 +64,7 @@ struct Scenario {
   double noise_std_pu = 0.0;
   std::uint64_t noise_seed = 1;
   std::vector<FaultSpec> faults;
-  nlohmann::json assertions = nlohmann::json::object();
+  AssertionSpec assertions;
 
   std::int64_t periods() const;
 };
@@ -67,6 +73,9 @@ struct Scenario {
 // and the offending field.
 // With a non-empty coeffs_dir, a relative controller.coeffs resolves against it instead.
 bool load_scenario(const std::string& path, Scenario& out, std::string& error, const std::string& coeffs_dir = "");
+// Several scenario files, in order; their names must differ (they name the result folders).
+bool load_scenarios(const std::vector<std::string>& paths, std::vector<Scenario>& out, std::string& error,
+                    const std::string& coeffs_dir = "");
 bool parse_scenario(const nlohmann::json& j, const std::string& source_dir, Scenario& out, std::string& error);
 
 }  // namespace fopid::hil

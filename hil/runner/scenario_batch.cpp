@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/hosted/atomic_file.hpp"
 #include "hil/runner/run_report.hpp"
 #include "hil/runner/step_plot.hpp"
 
@@ -88,7 +89,7 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
         fmt::arg("scen", sh_quote(fs::absolute(paths[i]).string())));
   }
   const std::string script_path = opt.out_dir + "/guest.sh";
-  if (!write_file_atomically(script_path, script, error)) return false;
+  if (!hosted::write_file_atomically(script_path, script, error)) return false;
   const std::string cmd = sh_quote(opt.sandbox_path) + " --mode " + opt.sandbox_mode + " --timeout " +
                           std::to_string(opt.timeout_s) + " --results " + sh_quote(opt.out_dir) + " " +
                           sh_quote(script_path) + " >&2";
@@ -136,7 +137,8 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
     }
     const auto& st = m["step"];
     auto num = [&](const char* key, const char* f) {
-      return st.is_null() ? std::string("-") : fmt::format(fmt::runtime(f), st[key].get<double>());
+      // "-": no step in the scenario, or a metric the run does not determine (null)
+      return st.is_null() || st[key].is_null() ? std::string("-") : fmt::format(fmt::runtime(f), st[key].get<double>());
     };
     result.table += fmt::format("{:<30} {:>6} {:>10} {:>9} {:>9} {:>9} {:>6}  {}\n", s.name, passed ? "pass" : "FAIL",
                                 num("overshoot_pct", "{:.2f}"), num("rise_time_s", "{:.4f}"),

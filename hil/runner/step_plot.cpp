@@ -4,6 +4,8 @@
 
 #include <cstdlib>
 
+#include "common/hosted/atomic_file.hpp"
+#include "common/hosted/error_text.hpp"
 #include "hil/runner/run_report.hpp"
 
 namespace fopid::hil {
@@ -29,6 +31,10 @@ bool run_gnuplot(const std::string& script_path, const std::string& png, std::st
   return true;
 }
 
+bool publish(const std::string& tmp, const std::string& target, std::string& error) {
+  return hosted::as_error_text<hosted::FileError>(error, [&] { hosted::publish(tmp, target); });
+}
+
 }  // namespace
 
 bool plot_trace(const std::string& dir, const std::string& title, std::string& error) {
@@ -50,13 +56,9 @@ bool plot_trace(const std::string& dir, const std::string& title, std::string& e
       "unset multiplot\n",
       fmt::arg("png", quoted(png + ".tmp")), fmt::arg("title", quoted(title)), fmt::arg("csv", quoted(csv)));
   const std::string path = dir + "/step.gp";
-  if (!write_file_atomically(path, script, error)) return false;
+  if (!hosted::write_file_atomically(path, script, error)) return false;
   if (!run_gnuplot(path, png, error)) return false;
-  if (std::rename((png + ".tmp").c_str(), png.c_str()) != 0) {
-    error = "cannot rename " + png + ".tmp";
-    return false;
-  }
-  return true;
+  return publish(png + ".tmp", png, error);
 }
 
 bool plot_overlay(const std::vector<CurveFile>& curves, const std::string& png_path, const std::string& title,
@@ -78,13 +80,9 @@ bool plot_overlay(const std::vector<CurveFile>& curves, const std::string& png_p
       "plot {plots}\n",
       fmt::arg("png", quoted(png_path + ".tmp")), fmt::arg("title", quoted(title)), fmt::arg("plots", plots));
   const std::string path = png_path + ".gp";
-  if (!write_file_atomically(path, script, error)) return false;
+  if (!hosted::write_file_atomically(path, script, error)) return false;
   if (!run_gnuplot(path, png_path, error)) return false;
-  if (std::rename((png_path + ".tmp").c_str(), png_path.c_str()) != 0) {
-    error = "cannot rename " + png_path + ".tmp";
-    return false;
-  }
-  return true;
+  return publish(png_path + ".tmp", png_path, error);
 }
 
 }  // namespace fopid::hil

@@ -11,6 +11,7 @@
 
 #include <cstdio>
 
+#include "common/hosted/command_line.hpp"
 #include "hil/runner/robustness_study.hpp"
 #include "hil/runner/scenario.hpp"
 
@@ -23,25 +24,14 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "where the table and plots go")->required();
   app.add_flag("--no-plot", no_plot, "skip the gnuplot overlays");
   app.add_option("scenarios", paths, "the study's scenario JSON files")->required();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::fprintf(stderr, "fopid-hil-study: %s\n", e.what());
+  if (const auto code = fopid::hosted::parse_command_line(app, argc, argv, "fopid-hil-study")) return *code;
+  std::vector<fopid::hil::Scenario> scenarios;
+  std::string error;
+  if (!fopid::hil::load_scenarios(paths, scenarios, error)) {
+    std::fprintf(stderr, "fopid-hil-study: %s\n", error.c_str());
     return 2;
   }
-  std::vector<fopid::hil::Scenario> scenarios;
-  for (const auto& p : paths) {
-    fopid::hil::Scenario s;
-    std::string error;
-    if (!fopid::hil::load_scenario(p, s, error)) {
-      std::fprintf(stderr, "fopid-hil-study: %s\n", error.c_str());
-      return 2;
-    }
-    scenarios.push_back(s);
-  }
   std::vector<fopid::hil::StudyRow> rows;
-  std::string error;
   if (!fopid::hil::read_study_rows(scenarios, runs, rows, error) ||
       !fopid::hil::write_study(rows, runs, out, !no_plot, error)) {
     std::fprintf(stderr, "fopid-hil-study: %s\n", error.c_str());

@@ -1,7 +1,7 @@
 # fopid-tune. Shared helpers are a library so tests and other subcommands reuse them.
-add_library(fopid_cli_support STATIC atomic_file.cpp run_app.cpp output_format.cpp)
+add_library(fopid_cli_support STATIC run_app.cpp output_format.cpp)
 fopid_warnings(fopid_cli_support)
-target_link_libraries(fopid_cli_support PUBLIC fopid_design CLI11::CLI11 fmt::fmt)
+target_link_libraries(fopid_cli_support PUBLIC fopid_design fopid_hosted CLI11::CLI11 fmt::fmt)
 
 add_executable(fopid-tune main.cpp cmd_evaluate.cpp cmd_emit.cpp cmd_simulate.cpp discrete_options.cpp gains_arg.cpp approx_args.cpp)
 fopid_warnings(fopid-tune)

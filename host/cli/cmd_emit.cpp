@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "host/cli/approx_args.hpp"
-#include "host/cli/atomic_file.hpp"
+#include "common/hosted/atomic_file.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/discrete_options.hpp"
 #include "host/cli/gains_arg.hpp"
@@ -241,8 +241,8 @@ void run(const EmitArgs& a) {
   std::filesystem::create_directories(a.out, ec);
   if (ec) throw UsageError(fmt::format("--out: cannot create '{}': {}", a.out, ec.message()));
   const std::filesystem::path dir(a.out);
-  write_file_atomically(dir / (a.name + ".json"), json);
-  write_file_atomically(dir / (a.name + ".h"), header);
+  hosted::write_file_atomically(dir / (a.name + ".json"), json);
+  hosted::write_file_atomically(dir / (a.name + ".h"), header);
   summary += fmt::format("wrote {} and {}\n", (dir / (a.name + ".h")).string(), (dir / (a.name + ".json")).string());
   std::fwrite(summary.data(), 1, summary.size(), stdout);
 }

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "host/cli/atomic_file.hpp"
+#include "common/hosted/atomic_file.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/discrete_options.hpp"
 #include "host/cli/gains_arg.hpp"
@@ -228,7 +228,7 @@ void run(const EvaluateArgs& a) {
   if (a.output.empty()) {
     std::fwrite(out.data(), 1, out.size(), stdout);
   } else {
-    write_file_atomically(a.output, out);
+    hosted::write_file_atomically(a.output, out);
   }
 }
 

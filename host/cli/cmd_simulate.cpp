@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "host/cli/approx_args.hpp"
-#include "host/cli/atomic_file.hpp"
+#include "common/hosted/atomic_file.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/discrete_options.hpp"
 #include "host/cli/gains_arg.hpp"
@@ -89,7 +89,7 @@ void run(const SimulateArgs& a) {
     csv += fmt::format("{:.6f},{},{},{},{},{}\n", r.t_s, r.setpoint_pu, r.terminal_voltage_pu, r.measured_pu,
                        r.field_cmd_pu, r.applied_field_pu);
   }
-  write_file_atomically(a.out, csv);
+  hosted::write_file_atomically(a.out, csv);
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "host/cli/atomic_file.hpp"
+#include "common/hosted/atomic_file.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/gnuplot_render.hpp"
 #include "host/cli/output_format.hpp"
@@ -60,10 +60,10 @@ void run(const StudyArgs& a) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw UsageError(fmt::format("--out: cannot create '{}': {}", a.tune.out, ec.message()));
-  write_file_atomically(dir / "study.csv", tune::study_csv(r));
+  hosted::write_file_atomically(dir / "study.csv", tune::study_csv(r));
   const auto j = tune::study_json(base, r);
-  write_file_atomically(dir / "study.json", j.dump(2) + "\n");
-  write_file_atomically(dir / "study_box.dat", tune::study_box_data(r));
+  hosted::write_file_atomically(dir / "study.json", j.dump(2) + "\n");
+  hosted::write_file_atomically(dir / "study_box.dat", tune::study_box_data(r));
   render_gnuplot(dir, "study_box.gp", tune::study_box_script(r, "study_box.dat", "study_box.png"),
                  "study_box.png");
   if (!a.tune.quiet) {

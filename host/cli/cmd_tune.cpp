@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "host/cli/atomic_file.hpp"
+#include "common/hosted/atomic_file.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/gnuplot_render.hpp"
 #include "host/cli/tune_options.hpp"
@@ -69,9 +69,9 @@ void run(const TuneArgs& a) {
   if (ec) throw UsageError(fmt::format("--out: cannot create '{}': {}", a.out, ec.message()));
   const std::string csv = tune::pareto_csv(r.front);
   const std::string own = fmt::format("pareto_{}.csv", tune::controller_name(c.controller));
-  write_file_atomically(dir / own, csv);
-  write_file_atomically(dir / "pareto.csv", csv);
-  write_file_atomically(dir / "run.json", tune::run_json(c, r).dump(2) + "\n");
+  hosted::write_file_atomically(dir / own, csv);
+  hosted::write_file_atomically(dir / "pareto.csv", csv);
+  hosted::write_file_atomically(dir / "run.json", tune::run_json(c, r).dump(2) + "\n");
 
   std::vector<tune::PlotFront> fronts;
   if (fs::exists(dir / "pareto_fopid.csv")) fronts.push_back({"pareto_fopid.csv", "FOPID front (this tool)"});

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "host/cli/atomic_file.hpp"
+#include "common/hosted/atomic_file.hpp"
 
 namespace fopid::cli {
 
@@ -26,7 +26,7 @@ std::string sh_quoted(const std::string& s) {
 void render_gnuplot(const std::filesystem::path& dir, const std::string& script_name,
                     const std::string& script, const std::string& image_name) {
   namespace fs = std::filesystem;
-  write_file_atomically(dir / script_name, script);
+  hosted::write_file_atomically(dir / script_name, script);
   const std::string tmp_image = fmt::format(".{}.tmp.{}", image_name, ::getpid());
   const std::string log = fmt::format(".{}.log.{}", image_name, ::getpid());
   const std::string cmd = fmt::format("cd {} && gnuplot -e {} {} >/dev/null 2>{}", sh_quoted(dir.string()),
@@ -42,7 +42,7 @@ void render_gnuplot(const std::filesystem::path& dir, const std::string& script_
     fs::remove(dir / tmp_image, ec);
     throw std::runtime_error(fmt::format("gnuplot failed rendering {}: {}", image_name, msg.str()));
   }
-  fs::rename(dir / tmp_image, dir / image_name);
+  hosted::publish(dir / tmp_image, dir / image_name);
 }
 
 }  // namespace fopid::cli

@@ -12,5 +12,5 @@ add_library(fopid_design STATIC
   step_response.cpp)
 fopid_warnings(fopid_design)
 target_include_directories(fopid_design PUBLIC "${FOPID_SOURCE_ROOT}")
-target_link_libraries(fopid_design PUBLIC fopid_common Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(fopid_design PUBLIC fopid_common fopid_hosted Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_features(fopid_design PUBLIC cxx_std_20)

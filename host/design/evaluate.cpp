@@ -46,6 +46,25 @@ cd loop_response(const ControllerModel& c, const AvrPlantParams& plant, LoopKind
   return loops_at(c, plant, loop, w).chosen;
 }
 
+EvalReport margins_report(const LoopMargins& m, const SensitivityPeak& sp) {
+  return EvalReport{.wgc_rad_s = m.wgc_rad_s,
+                    .pm_deg = m.pm_deg,
+                    .wpc_rad_s = m.wpc_rad_s,
+                    .gm_db = m.gm_db,
+                    .min_pm_deg = m.min_pm_deg,
+                    .ms = sp.ms,
+                    .ms_w_rad_s = sp.w_rad_s,
+                    .stability_checked = false,
+                    .closed_loop_stable = false,
+                    .rhp_pole_count = 0,
+                    .slowest_pole_re = kNaN,
+                    .slowest_pole_im = kNaN,
+                    .stability_method = "",
+                    .gain_crossovers = m.gain_crossovers,
+                    .phase_crossovers = m.phase_crossovers,
+                    .step = std::nullopt};
+}
+
 EvalReport evaluate(const FopidGains& gains, const AvrPlantParams& plant, const EvalOptions& o) {
   return evaluate(build_controller(gains, o.approx), plant, o);
 }
@@ -81,9 +100,7 @@ EvalReport evaluate(const ControllerModel& c, const AvrPlantParams& plant, const
   const LoopMargins m = loop_margins(chosen_fn, w, chosen);
   const SensitivityPeak sp = sensitivity_peak(sensor_fn, w, ls);
 
-  EvalReport r{m.wgc_rad_s, m.pm_deg, m.wpc_rad_s, m.gm_db, m.min_pm_deg, sp.ms, sp.w_rad_s,
-               false,       false,    0,           kNaN,    kNaN,         "",    m.gain_crossovers,
-               m.phase_crossovers, std::nullopt};
+  EvalReport r = margins_report(m, sp);
   if (!o.stability && !o.step) return r;
 
   r.stability_checked = true;

@@ -58,6 +58,10 @@ struct EvalReport {
   std::optional<StepMetrics> step;  // set when requested and the loop is rational and stable
 };
 
+// The report of margins and sensitivity alone (stability not checked, no step), which the
+// evaluations complete.
+EvalReport margins_report(const LoopMargins& margins, const SensitivityPeak& sensitivity);
+
 EvalReport evaluate(const FopidGains& gains, const AvrPlantParams& plant, const EvalOptions& options);
 EvalReport evaluate(const ControllerModel& controller, const AvrPlantParams& plant,
                     const EvalOptions& options);

@@ -1,15 +1,11 @@
 #pragma once
 // The one error type for bad user input anywhere in the design library (plant files, gains,
-// approximation options). The CLI maps it to exit code 2, so every throw site must name the
-// offending field or value in its message.
-#include <stdexcept>
-#include <string>
+// approximation options): the hosted floor's, so that the CLI maps every library's input errors to
+// exit code 2 the same way. Every throw site names the offending field or value.
+#include "common/hosted/input_error.hpp"
 
 namespace fopid::design {
 
-class InputError : public std::runtime_error {
- public:
-  explicit InputError(const std::string& what) : std::runtime_error(what) {}
-};
+using InputError = hosted::InputError;
 
 }  // namespace fopid::design

@@ -1,17 +1,10 @@
 #pragma once
-// The AVR plant on the host: JSON files, frequency responses and a state-space model.
-// Parameters and their validity rule live in common/model/avr_plant.hpp (shared with hil/).
-//
-// File format (every key optional; a missing key keeps the paper's default, an unknown key is an
-// error so that a typo cannot silently fall back to a default):
-//   {"amplifier": {"gain": 10, "tau_s": 0.1}, "exciter": {"gain": 1, "tau_s": 0.4},
-//    "generator": {"gain": 1, "tau_s": 1.0}, "sensor": {"gain": 1, "tau_s": 0.01}}
+// The AVR plant on the host: frequency responses and a state-space model. Parameters and their
+// validity rule live in common/model/avr_plant.hpp, the plant file in common/hosted/plant_json.hpp.
 #include <Eigen/Dense>
 #include <complex>
-#include <filesystem>
-#include <nlohmann/json.hpp>
-#include <string>
 
+#include "common/hosted/plant_json.hpp"
 #include "common/model/avr_plant.hpp"
 
 namespace fopid::design {
@@ -22,10 +15,10 @@ using model::FirstOrderBlock;
 // Throws InputError naming the first invalid field (e.g. "exciter.tau_s").
 void validate(const AvrPlantParams& plant);
 
-AvrPlantParams plant_from_json(const nlohmann::json& j);  // throws InputError naming the field
-nlohmann::json plant_to_json(const AvrPlantParams& plant);
-AvrPlantParams load_plant(const std::filesystem::path& file);  // throws InputError (file or field)
-std::string plant_to_text(const AvrPlantParams& plant);      // pretty JSON, trailing newline
+using hosted::load_plant;
+using hosted::plant_from_json;
+using hosted::plant_to_json;
+using hosted::plant_to_text;
 
 std::complex<double> block_at(const FirstOrderBlock& b, std::complex<double> s);
 std::complex<double> block_response(const FirstOrderBlock& b, double w_rad_s);

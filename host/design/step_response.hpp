@@ -5,29 +5,16 @@
 // The step is dt0 = 0.02 / max|pole| for the first 500 samples and doubles every 500 samples, so
 // fast transients are resolved and slow tails (poles near the lower Oustaloup band edge) still
 // end within a few thousand samples. Horizon 10 / |Re slowest pole|, capped at 1e5 s.
-// Metrics on the output y for a set point r = 1 (error e = 1 - y):
-//   overshoot_pct = 100 max(0, max y - y_final) / y_final, y_final = the exact DC value
-//   rise_time_s = 10 % -> 90 % of y_final (linear interpolation between samples)
-//   settling_time_s = last exit from |y - y_final| <= 0.02 |y_final| (interpolated)
-//   steady_state_error = 1 - y_final;  iae = int |e| dt,  itse = int t e^2 dt (trapezoidal)
+// Metrics (common/hosted/step_metrics.hpp) for the set point r = 1, measured against the exact DC
+// value of the output (final_value, which is also the target) from rest (y0 = 0).
 #include <Eigen/Dense>
 
+#include "common/hosted/step_metrics.hpp"
 #include "host/design/closed_loop.hpp"
 
 namespace fopid::design {
 
-struct StepMetrics {
-  double overshoot_pct = 0.0;
-  double peak_value = 0.0;
-  double peak_time_s = 0.0;
-  double rise_time_s = 0.0;
-  double settling_time_s = 0.0;
-  double final_value = 0.0;
-  double steady_state_error = 0.0;
-  double iae = 0.0;
-  double itse = 0.0;
-  double horizon_s = 0.0;
-};
+using StepMetrics = hosted::StepMetrics;
 
 struct StepOptions {
   double horizon_s = 0.0;  // 0: automatic (see above)

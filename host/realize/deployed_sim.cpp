@@ -5,9 +5,9 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "common/can/avr_codec.hpp"
+#include "common/hosted/zoh.hpp"
 #include "common/runtime/controller.hpp"
 #include "host/design/input_error.hpp"
 
@@ -36,11 +36,8 @@ struct ZohPlant {
 };
 
 ZohPlant zoh(const design::PlantStateSpace& ss, double ts_s) {
-  Eigen::Matrix<double, 5, 5> m = Eigen::Matrix<double, 5, 5>::Zero();
-  m.topLeftCorner<4, 4>() = ss.a * ts_s;
-  m.topRightCorner<4, 1>() = ss.b * ts_s;
-  const Eigen::Matrix<double, 5, 5> e = m.exp();
-  return {e.topLeftCorner<4, 4>(), e.topRightCorner<4, 1>()};
+  const hosted::ZohModel d = hosted::zoh_discretise(ss.a, ss.b, ts_s);
+  return {d.phi, d.gamma};
 }
 
 template <class R, class Law>
@@ -89,12 +86,12 @@ std::vector<DeployedSample> simulate_deployed(const QuantizedDesign& q, const de
                                               const DeployedSimOptions& o) {
   design::validate(plant);
   if (!std::isfinite(o.duration_s) || !(o.duration_s > 0.0)) {
-    throw design::InputError(fmt::format("--duration must be > 0 s, got {}", o.duration_s));
+    throw design::InputError("duration_s", fmt::format("duration_s must be > 0 s, got {}", o.duration_s));
   }
-  if (o.delay_samples < 0 || o.delay_samples > 100) throw design::InputError("--delay must be in [0, 100] samples");
+  if (o.delay_samples < 0 || o.delay_samples > 100) throw design::InputError("delay_samples", "delay_samples must be in [0, 100]");
   if (!(o.field_min_pu < o.field_max_pu)) throw design::InputError("field limits need min < max");
   if (!(q.ts_s > 0.0)) throw design::InputError("the design has no sample time");
-  if (o.duration_s / q.ts_s > 1e8) throw design::InputError("--duration is more than 1e8 periods");
+  if (o.duration_s / q.ts_s > 1e8) throw design::InputError("duration_s", "duration_s is more than 1e8 periods");
   switch (q.realization) {
     case Realization::float32: {
       const runtime::Design<runtime::Float32> d = to_runtime_f32(q);

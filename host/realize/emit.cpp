@@ -6,9 +6,10 @@
 #include <array>
 #include <cctype>
 #include <cmath>
-#include "host/design/input_error.hpp"
 
+#include "common/hosted/coeff_file.hpp"
 #include "common/runtime/table.hpp"
+#include "host/design/input_error.hpp"
 
 namespace fopid::realize {
 namespace {
@@ -30,15 +31,6 @@ std::string f64_literal(double v) {
 std::string i32_literal(std::int32_t v) {
   if (v == INT32_MIN) return "(-2147483647 - 1)";
   return std::to_string(v);
-}
-
-const char* kind_name(rt::BranchKind k) {
-  switch (k) {
-    case rt::BranchKind::proportional: return "proportional";
-    case rt::BranchKind::integral: return "integral";
-    case rt::BranchKind::derivative: return "derivative";
-  }
-  return "?";
 }
 
 const char* realization_type(Realization r) {
@@ -96,7 +88,7 @@ std::string limit_literal(const QuantizedDesign& q, bool max) {
 void check_items(const EmitOptions& opt, const std::vector<EmitItem>& items) {
   if (items.empty()) throw design::InputError("no design to emit");
   if (!is_valid_identifier(opt.name)) {
-    throw design::InputError("--name '" + opt.name + "' is not a valid C++ identifier");
+    throw design::InputError("name", "name '" + opt.name + "' is not a valid C++ identifier");
   }
   const auto& q0 = items.front().quantized;
   for (const auto& it : items) {
@@ -163,7 +155,7 @@ std::string header_text(const EmitOptions& opt, const std::vector<EmitItem>& ite
       for (const auto& s : b.stored) {
         if (!s.integrator) secs.push_back(section_literal(s, r));
       }
-      h += fmt::format("             {{::fopid::runtime::BranchKind::{}, {}, {}u,\n              {{", kind_name(b.kind),
+      h += fmt::format("             {{::fopid::runtime::BranchKind::{}, {}, {}u,\n              {{", hosted::branch_kind_name(b.kind),
                        gain_literal(b.stored_gain, r), secs.size());
       for (std::size_t k = 0; k < secs.size(); ++k) {
         h += (k == 0 ? "" : ",\n               ") + secs[k];
@@ -222,7 +214,7 @@ nlohmann::json json_document(const EmitOptions& opt, const std::vector<EmitItem>
       const auto& qb = q.branches[b];
       json jb;
       jb["name"] = qb.name;
-      jb["kind"] = kind_name(qb.kind);
+      jb["kind"] = hosted::branch_kind_name(qb.kind);
       jb["gain"] = eff.branches[b].gain;
       if (opt.realization == Realization::q31) {
         jb["stored_gain"] = {{"q", qb.stored_gain.q}, {"exp", qb.stored_gain.exp}};

@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 
+#include "common/hosted/step_metrics.hpp"
 #include "host/design/input_error.hpp"
 #include "host/realize/from_design.hpp"
 #include "host/realize/sampled_loop.hpp"
@@ -22,40 +23,11 @@ design::StepMetrics sampled_step_metrics(const ClosedLoop& cl, double ts_s, doub
   const std::vector<double> y = step_response(cl, n);
   const Eigen::MatrixXd i_minus_a = Eigen::MatrixXd::Identity(cl.A.rows(), cl.A.cols()) - cl.A;
   const double y_final = cl.C * i_minus_a.partialPivLu().solve(cl.B);
-  design::StepMetrics m;
-  m.final_value = y_final;
-  m.steady_state_error = 1.0 - y_final;
-  m.horizon_s = static_cast<double>(n - 1) * ts_s;
-  std::size_t peak = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    if (y[k] > y[peak]) peak = k;
-  }
-  m.peak_value = y[peak];
-  m.peak_time_s = static_cast<double>(peak) * ts_s;
-  m.overshoot_pct = 100.0 * std::max(0.0, y[peak] - y_final) / y_final;
-  const auto crossing = [&](double level) {
-    for (std::size_t k = 1; k < n; ++k) {
-      if (y[k] >= level && y[k - 1] < level) {
-        return (static_cast<double>(k - 1) + (level - y[k - 1]) / (y[k] - y[k - 1])) * ts_s;
-      }
-    }
-    return kNaN;
-  };
-  m.rise_time_s = crossing(0.9 * y_final) - crossing(0.1 * y_final);
-  m.settling_time_s = 0.0;
-  for (std::size_t k = n; k-- > 0;) {
-    if (std::fabs(y[k] - y_final) > 0.02 * std::fabs(y_final)) {
-      m.settling_time_s = static_cast<double>(k + 1) * ts_s;
-      break;
-    }
-  }
-  for (std::size_t k = 1; k < n; ++k) {
-    const double e0 = 1.0 - y[k - 1], e1 = 1.0 - y[k];
-    const double t0 = static_cast<double>(k - 1) * ts_s, t1 = static_cast<double>(k) * ts_s;
-    m.iae += 0.5 * (std::fabs(e0) + std::fabs(e1)) * ts_s;
-    m.itse += 0.5 * (t0 * e0 * e0 + t1 * e1 * e1) * ts_s;
-  }
-  return m;
+  std::vector<double> t(n), reference(n, 1.0);
+  for (std::size_t k = 0; k < n; ++k) t[k] = static_cast<double>(k) * ts_s;
+  return hosted::step_metrics(t, reference, y,
+                              hosted::StepWindow{.step_time_s = 0.0, .end_s = t.back(), .y0 = 0.0, .target = y_final,
+                                                 .final_value = y_final});
 }
 
 }  // namespace
@@ -64,7 +36,7 @@ DiscreteEvaluation evaluate_discrete(const design::FopidGains& gains, const desi
                                      const design::EvalOptions& options, const DiscreteOptions& d) {
   design::validate(plant);
   if (!std::isfinite(d.ts_s) || !(d.ts_s > 0.0)) {
-    throw design::InputError(fmt::format("--ts must be a positive sample time in seconds, got {}", d.ts_s));
+    throw design::InputError("ts_s", fmt::format("ts_s must be a positive sample time in seconds, got {}", d.ts_s));
   }
   const double nyquist = std::numbers::pi / d.ts_s;
   design::ApproxOptions approx = options.approx;
@@ -73,7 +45,7 @@ DiscreteEvaluation evaluate_discrete(const design::FopidGains& gains, const desi
     throw design::InputError(fmt::format("band edge wh = {} rad/s is at or beyond Nyquist pi/Ts = {} rad/s",
                                          approx.wh_rad_s, nyquist));
   }
-  if (d.delay_samples < 0) throw design::InputError("--delay must be >= 0 samples");
+  if (d.delay_samples < 0) throw design::InputError("delay_samples", "delay_samples must be >= 0");
   const design::ControllerModel model = design::build_controller(gains, approx);
 
   DiscreteEvaluation ev;
@@ -105,9 +77,7 @@ DiscreteEvaluation evaluate_discrete(const design::FopidGains& gains, const desi
   const design::FrequencyResponse sensor = [&](double w) { return loops_at(w, design::LoopKind::sensor); };
   const design::LoopMargins m = design::loop_margins(chosen, grid);
   const design::SensitivityPeak sp = design::sensitivity_peak(sensor, grid);
-  ev.report = design::EvalReport{m.wgc_rad_s, m.pm_deg, m.wpc_rad_s, m.gm_db, m.min_pm_deg, sp.ms,
-                                 sp.w_rad_s, false, false, 0, kNaN, kNaN, "", m.gain_crossovers,
-                                 m.phase_crossovers, std::nullopt};
+  ev.report = design::margins_report(m, sp);
 
   {
     const double w_from = std::isfinite(m.wgc_rad_s) ? m.wgc_rad_s : approx.wb_rad_s;

@@ -1,9 +1,10 @@
 #include "host/realize/sampled_loop.hpp"
 
-#include <unsupported/Eigen/MatrixFunctions>
-
 #include <numbers>
+
+#include "common/hosted/zoh.hpp"
 #include "host/design/input_error.hpp"
+#include "host/design/plant.hpp"
 
 namespace fopid::realize {
 
@@ -73,18 +74,10 @@ ClosedLoop closed_loop(const DiscreteController& c, const SampledLoopOptions& op
   if (opt.delay_samples < 0) throw design::InputError("computation delay must be >= 0 samples");
   const auto& p = opt.plant;
   // Plant states: amplifier, exciter, generator (terminal voltage), sensor.
-  Eigen::Matrix<double, 5, 5> m = Eigen::Matrix<double, 5, 5>::Zero();
-  m(0, 0) = -1.0 / p.amplifier.tau_s;
-  m(0, 4) = p.amplifier.gain / p.amplifier.tau_s;
-  m(1, 0) = p.exciter.gain / p.exciter.tau_s;
-  m(1, 1) = -1.0 / p.exciter.tau_s;
-  m(2, 1) = p.generator.gain / p.generator.tau_s;
-  m(2, 2) = -1.0 / p.generator.tau_s;
-  m(3, 2) = p.sensor.gain / p.sensor.tau_s;
-  m(3, 3) = -1.0 / p.sensor.tau_s;
-  const Eigen::Matrix<double, 5, 5> e = (m * c.ts_s).exp();  // ZOH: [Ad Bd; 0 1]
-  const Eigen::Matrix4d ad = e.topLeftCorner<4, 4>();
-  const Eigen::Vector4d bd = e.topRightCorner<4, 1>();
+  const design::PlantStateSpace ss = design::plant_state_space(p);
+  const hosted::ZohModel zoh = hosted::zoh_discretise(ss.a, ss.b, c.ts_s);
+  const Eigen::Matrix4d ad = zoh.phi;
+  const Eigen::Vector4d bd = zoh.gamma;
 
   const Layout l = layout_of(c);
   const int np = 4, nc = l.n, nd = opt.delay_samples;

@@ -1,4 +1,4 @@
-foreach(sub can model runtime)
+foreach(sub can model runtime hosted)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
     add_subdirectory(${sub})
   endif()

@@ -14,7 +14,7 @@
 
 #include "common/can/frame.hpp"
 #include "firmware/app/hal.hpp"
-#include "firmware/board/linux/socketcan.hpp"
+#include "common/hosted/socketcan.hpp"
 
 namespace fopid::board::linux_can {
 
@@ -23,7 +23,7 @@ std::uint64_t monotonic_us();
 class LinuxHal final : public fw::Hal {
  public:
   enum class Clock { monotonic, step };
-  explicit LinuxHal(SocketCan& bus, Clock clock = Clock::monotonic)
+  explicit LinuxHal(hosted::SocketCan& bus, Clock clock = Clock::monotonic)
       : bus_(bus), clock_(clock), t0_us_(clock == Clock::monotonic ? monotonic_us() : 0u) {}
 
   // Step clock only: the release time of the step about to run.
@@ -34,7 +34,7 @@ class LinuxHal final : public fw::Hal {
   std::size_t queued() const { return count_; }
 
   bool can_receive(can::Frame& out) override;
-  bool can_transmit(const can::Frame& frame) override { return bus_.write(frame); }
+  bool can_transmit(const can::Frame& frame) override { return bus_.send(frame); }
   std::uint64_t now_us() const override { return clock_ == Clock::step ? step_us_ : monotonic_us() - t0_us_; }
   void watchdog_kick() override { ++kicks_; }
   std::uint32_t rx_dropped() const override { return bus_.rx_dropped() + ring_dropped_; }
@@ -44,7 +44,7 @@ class LinuxHal final : public fw::Hal {
 
  private:
   static constexpr std::size_t kRing = 256;
-  SocketCan& bus_;
+  hosted::SocketCan& bus_;
   Clock clock_;
   std::uint64_t t0_us_;
   std::uint64_t step_us_ = 0;

@@ -18,7 +18,7 @@
 #include "common/can/avr_messages.hpp"
 #include "firmware/board/linux/jitter_stats.hpp"
 #include "firmware/board/linux/linux_hal.hpp"
-#include "firmware/board/linux/socketcan.hpp"
+#include "common/hosted/socketcan.hpp"
 
 namespace fopid::board::linux_can {
 
@@ -56,7 +56,7 @@ inline struct timespec ts_of(std::int64_t ns) {
 }  // namespace detail
 
 template <class App>
-RunResult run_lockstep(SocketCan& bus, LinuxHal& hal, App& app, const RunLimits& lim,
+RunResult run_lockstep(hosted::SocketCan& bus, LinuxHal& hal, App& app, const RunLimits& lim,
                        const volatile std::sig_atomic_t& stop) {
   RunResult r;
   std::uint64_t sim_us = 0;
@@ -72,12 +72,12 @@ RunResult run_lockstep(SocketCan& bus, LinuxHal& hal, App& app, const RunLimits&
   const int wait_ms = lim.idle_step_ms > 0 ? lim.idle_step_ms : 1000;
   while (stop == 0 && !detail::done(lim, r.steps)) {
     can::Frame f{};
-    const auto got = bus.read_wait(f, wait_ms);
-    if (got == SocketCan::Read::failed) {
+    const auto got = bus.receive(f, static_cast<std::int64_t>(wait_ms) * 1000);
+    if (got == hosted::RxResult::error) {
       r.bus_failed = true;
       return r;
     }
-    if (got == SocketCan::Read::empty) {
+    if (got == hosted::RxResult::timeout) {
       if (stop == 0 && lim.idle_step_ms > 0) {
         ++r.idle_steps;
         step();
@@ -91,7 +91,7 @@ RunResult run_lockstep(SocketCan& bus, LinuxHal& hal, App& app, const RunLimits&
 }
 
 template <class App>
-RunResult run_realtime(SocketCan& bus, LinuxHal& hal, App& app, const RunLimits& lim, JitterStats& jitter,
+RunResult run_realtime(hosted::SocketCan& bus, LinuxHal& hal, App& app, const RunLimits& lim, JitterStats& jitter,
                        const volatile std::sig_atomic_t& stop) {
   RunResult r;
   const std::int64_t period_ns = static_cast<std::int64_t>(lim.period_us) * 1000;
@@ -108,12 +108,12 @@ RunResult run_realtime(SocketCan& bus, LinuxHal& hal, App& app, const RunLimits&
     jitter.add((detail::ns_of(now) - release) / 1000);
     can::Frame f{};
     for (;;) {
-      const auto got = bus.read(f);
-      if (got == SocketCan::Read::failed) {
+      const auto got = bus.receive(f, 0);
+      if (got == hosted::RxResult::error) {
         r.bus_failed = true;
         return r;
       }
-      if (got == SocketCan::Read::empty) break;
+      if (got == hosted::RxResult::timeout) break;
       hal.push(f);
     }
     app.step(static_cast<std::uint64_t>((release - t0) / 1000));

@@ -1,5 +1,3 @@
-fopid_add_gtest(test_zoh_discretisation unit test_zoh_discretisation.cpp LIBS fopid_hil_plant)
 fopid_add_gtest(test_avr_plant_sim unit test_avr_plant_sim.cpp LIBS fopid_hil_plant)
 fopid_add_gtest(test_measurement_noise unit test_measurement_noise.cpp LIBS fopid_hil_plant)
 fopid_add_gtest(test_signal_profile unit test_signal_profile.cpp LIBS fopid_hil_plant)
-fopid_add_gtest(test_plant_json unit test_plant_json.cpp LIBS fopid_hil_plant)

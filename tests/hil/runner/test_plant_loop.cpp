@@ -15,7 +15,7 @@ namespace {
 
 namespace avr = fopid::can::avr;
 using fopid::can::Frame;
-using fopid::hil::RxResult;
+using fopid::hosted::RxResult;
 
 // Answers every measurement-ID frame with u = kp (r - y) (holding u on a frame that fails E2E
 // or range checks), as a lockstep controller does.
@@ -156,16 +156,22 @@ TEST(PlantLoop, InjectedFaultsReachThePeer) {
 TEST(PlantLoop, MetricsAndAssertions) {
   ProportionalPeer peer(0.05);
   auto s = step_scenario();
-  s.assertions = nlohmann::json::parse(R"({"metrics": {"ss_error": {"min": 0.6, "max": 0.7}}, "never": ["FAULT"],
-                                            "state_at": [{"t_s": 5, "state": "RUN"}]})");
+  std::string error;
+  ASSERT_TRUE(fopid::hil::parse_assertions(
+      nlohmann::json::parse(R"({"metrics": {"ss_error": {"min": 0.6, "max": 0.7}}, "never": ["FAULT"],
+                                "state_at": [{"t_s": 5, "state": "RUN"}]})"),
+      s.assertions, error))
+      << error;
   const auto r = fopid::hil::run_plant_loop(s, peer, fast_options());
   const auto m = fopid::hil::compute_metrics(s, r);
   ASSERT_TRUE(m.has_step);
-  EXPECT_NEAR(m.step.ss_error, 2.0 / 3.0, 0.005);
+  EXPECT_NEAR(m.step.steady_state_error, 2.0 / 3.0, 0.005);
   const auto v = fopid::hil::evaluate_assertions(s, r, m);
   for (const auto& a : v) EXPECT_TRUE(a.passed) << a.name << ": " << a.detail;
   // A wrong expectation fails.
-  s.assertions = nlohmann::json::parse(R"({"enter": [{"state": "FAULT", "between_s": [0, 20]}]})");
+  ASSERT_TRUE(fopid::hil::parse_assertions(
+      nlohmann::json::parse(R"({"enter": [{"state": "FAULT", "between_s": [0, 20]}]})"), s.assertions, error))
+      << error;
   const auto v2 = fopid::hil::evaluate_assertions(s, r, m);
   bool any_failed = false;
   for (const auto& a : v2) any_failed = any_failed || !a.passed;

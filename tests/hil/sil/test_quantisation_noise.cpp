@@ -12,7 +12,7 @@
 
 #include "common/can/avr_messages.hpp"
 #include "common/runtime/controller.hpp"
-#include "hil/runner/coeff_json.hpp"
+#include "common/hosted/coeff_file.hpp"
 #include "host/design/controller.hpp"
 #include "host/realize/discretize.hpp"
 
@@ -63,9 +63,8 @@ double predicted_nyquist_gain(const fd::FopidGains& gains) {
 }
 
 void check(const char* file, const fd::FopidGains& gains, double max_lsb_step_pu) {
-  fopid::hil::CoeffFile cf;
+  const fopid::hosted::CoeffFile cf = fopid::hosted::load_coeff_file(kCoeffs + "/" + file);
   std::string error;
-  ASSERT_TRUE(fopid::hil::load_coeff_file_f32(kCoeffs + "/" + file, cf, error)) << error;
   const NoiseGain g = measure(cf.f32.at(0));
   const double predicted = predicted_nyquist_gain(gains);
   EXPECT_NEAR(g.nyquist_gain, predicted, 0.01 * predicted) << file;

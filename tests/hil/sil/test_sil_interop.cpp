@@ -14,7 +14,7 @@
 #include "common/can/e2e.hpp"
 #include "common/runtime/controller.hpp"
 #include "hil/can/candump_log.hpp"
-#include "hil/runner/coeff_json.hpp"
+#include "common/hosted/coeff_file.hpp"
 #include "tests/hil/support/run_command.hpp"
 
 namespace {
@@ -120,9 +120,8 @@ TEST(SilInterop, CansendCanplayerAndCandumpDriveTheController) {
   // The expected commands: RUN entered on the first measurement with the set-point ramp starting
   // at the measurement (bumpless, command 0 = the safe level), the 1000 pu/s ramp reaches 1.0 pu
   // in that first step; then u_k = law(e) every step, clamped to +-5 pu, 0.001 pu on the wire.
-  fopid::hil::CoeffFile c;
+  const fopid::hosted::CoeffFile c = fopid::hosted::load_coeff_file(kCoeffs);
   std::string error;
-  ASSERT_TRUE(fopid::hil::load_coeff_file_f32(kCoeffs, c, error)) << error;
   fopid::runtime::Controller<fopid::runtime::Float32> law(c.f32.at(0));
   law.start(0.0f, 0.0f);
   avr::Measurement m{};

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "hil/can/candump_log.hpp"
-#include "hil/runner/coeff_json.hpp"
+#include "common/hosted/coeff_file.hpp"
 #include "hil/runner/reference_sim.hpp"
 #include "hil/runner/scenario.hpp"
 #include "tests/hil/support/run_command.hpp"
@@ -48,8 +48,7 @@ void compare_with_reference(const std::string& name, const std::string& coeffs) 
   fopid::hil::Scenario s;
   std::string error;
   ASSERT_TRUE(fopid::hil::load_scenario(kScen + "/" + name + ".json", s, error, kSil + "/coeffs")) << error;
-  fopid::hil::CoeffFile c;
-  ASSERT_TRUE(fopid::hil::load_coeff_file_f32(kSil + "/coeffs/" + coeffs, c, error)) << error;
+  const fopid::hosted::CoeffFile c = fopid::hosted::load_coeff_file(kSil + "/coeffs/" + coeffs);
   std::vector<fopid::hil::TraceRow> ref;
   ASSERT_TRUE(fopid::hil::reference_simulation(s, c, ref, error)) << error;
   const Trace vcan = read_trace(kSil + "/runs/" + name + "/trace.csv");

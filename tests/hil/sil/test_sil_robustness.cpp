@@ -11,10 +11,10 @@
 #include <set>
 #include <sstream>
 
-#include "hil/runner/coeff_json.hpp"
+#include "common/hosted/coeff_file.hpp"
+#include "common/hosted/step_metrics.hpp"
 #include "hil/runner/reference_sim.hpp"
 #include "hil/runner/scenario.hpp"
-#include "hil/runner/step_metrics.hpp"
 #include "tests/hil/support/run_command.hpp"
 
 namespace {
@@ -80,8 +80,7 @@ TEST(SilRobustness, EveryRowEqualsTheInProcessSimulation) {
     std::string error;
     ASSERT_TRUE(fopid::hil::load_scenario(file, s, error, kSil + "/coeffs")) << error;
     EXPECT_EQ(s.loop_gain_multiplier, row["gain"].get<double>()) << name;
-    fopid::hil::CoeffFile c;
-    ASSERT_TRUE(fopid::hil::load_coeff_file_f32(s.coeffs_path, c, error)) << error;
+    const fopid::hosted::CoeffFile c = fopid::hosted::load_coeff_file(s.coeffs_path);
     std::vector<fopid::hil::TraceRow> ref;
     ASSERT_TRUE(fopid::hil::reference_simulation(s, c, ref, error)) << error;
     std::vector<double> t, r, y;
@@ -90,16 +89,17 @@ TEST(SilRobustness, EveryRowEqualsTheInProcessSimulation) {
       r.push_back(x.setpoint_pu);
       y.push_back(x.terminal_voltage_pu);
     }
-    const auto m = fopid::hil::step_metrics(t, r, y, s.setpoint.points().front().first, t.back());
+    const auto m = fopid::hosted::step_metrics(
+        t, r, y, fopid::hosted::StepWindow{.step_time_s = s.setpoint.points().front().first, .end_s = t.back()});
     // Traces agree within 1e-6 pu (test_sil_results), so the metrics agree to about that.
     EXPECT_NEAR(row["overshoot_pct"].get<double>(), m.overshoot_pct, 1e-3) << name;
     EXPECT_NEAR(row["iae"].get<double>(), m.iae, 1e-4) << name;
-    EXPECT_NEAR(row["peak_pu"].get<double>(), m.peak, 1e-5) << name;
-    EXPECT_NEAR(row["ss_error_pu"].get<double>(), m.ss_error, 1e-5) << name;
+    EXPECT_NEAR(row["peak_pu"].get<double>(), m.peak_value, 1e-5) << name;
+    EXPECT_NEAR(row["ss_error_pu"].get<double>(), m.steady_state_error, 1e-5) << name;
     if (m.rise_time_s > 0.0) {
       EXPECT_NEAR(row["rise_time_s"].get<double>(), m.rise_time_s, 1e-3) << name;
     } else {
-      EXPECT_LT(row["rise_time_s"].get<double>(), 0.0) << name;
+      EXPECT_TRUE(row["rise_time_s"].is_null()) << name << ": not reached is reported as such";
     }
     EXPECT_TRUE(row["passed"].get<bool>()) << name << ": field command left its limits";
   }

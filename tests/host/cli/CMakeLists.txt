@@ -1,6 +1,5 @@
 fopid_add_gtest(test_cli_evaluate cli test_evaluate_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_evaluate fopid-tune)
-fopid_add_gtest(test_cli_atomic_file unit test_atomic_file.cpp LIBS fopid_cli_support)
 fopid_add_gtest(test_cli_tune cli test_tune_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_tune fopid-tune)
 fopid_add_gtest(test_cli_emit cli test_emit_cli.cpp LIBS nlohmann_json::nlohmann_json)

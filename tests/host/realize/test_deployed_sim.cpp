@@ -109,3 +109,24 @@ TEST(DeployedSim, BadOptionsThrow) {
   const auto q = realise(realize::test::b1().gains, realize::Realization::q31, 1e-3);
   EXPECT_THROW(realize::simulate_deployed(q.quantized, {}, so), design::InputError);
 }
+
+TEST(DeployedSim, ErrorsNameTheFieldNotAFlag) {
+  const auto ev = realise(realize::test::b1().gains, realize::Realization::float32, 1e-3);
+  realize::DeployedSimOptions so;
+  so.duration_s = 0.0;
+  try {
+    realize::simulate_deployed(ev.quantized, {}, so);
+    ADD_FAILURE() << "no error for a zero duration";
+  } catch (const design::InputError& e) {
+    EXPECT_EQ(e.field(), "duration_s");
+    EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << "the library knows no flags: " << e.what();
+  }
+  so.duration_s = 1.0;
+  so.delay_samples = 101;
+  try {
+    realize::simulate_deployed(ev.quantized, {}, so);
+    ADD_FAILURE() << "no error for a delay of 101 samples";
+  } catch (const design::InputError& e) {
+    EXPECT_EQ(e.field(), "delay_samples");
+  }
+}

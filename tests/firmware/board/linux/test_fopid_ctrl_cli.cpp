@@ -14,11 +14,12 @@
 #include <sstream>
 #include <string>
 
-#include "tests/firmware/board/linux/coeff_fixture.hpp"
+#include "tests/common/hosted/coeff_fixture.hpp"
+#include "tests/common/hosted/kernel_can.hpp"
 
 namespace {
 
-using namespace fopid::board::linux_can::test;
+using namespace fopid::hosted::test;
 
 struct CliRun {
   int code = -1;
@@ -47,14 +48,7 @@ CliRun run(const std::string& args) {
   return r;
 }
 
-bool kernel_has_af_can() {
-  const int fd = ::socket(PF_CAN, SOCK_RAW, CAN_RAW);
-  if (fd >= 0) {
-    ::close(fd);
-    return true;
-  }
-  return errno != EAFNOSUPPORT;
-}
+using fopid::hosted::test::kernel_has_af_can;
 
 std::string good_coeffs() { return write_fixture(fixture_json(PidFixture{}), "cli_coeffs.json"); }
 

@@ -4,11 +4,12 @@
 #include <cstdint>
 
 #include "firmware/board/linux/linux_hal.hpp"
-#include "firmware/board/linux/socketcan.hpp"
+#include "common/hosted/socketcan.hpp"
 
 namespace {
 
 using namespace fopid::board::linux_can;
+using fopid::hosted::SocketCan;
 
 TEST(LinuxHal, RingKeepsOrderAndCountsOverflowAsDropped) {
   SocketCan bus;  // closed: transmit fails, counted by the caller
