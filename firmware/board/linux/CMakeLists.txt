@@ -1,4 +1,4 @@
-# Linux board: SocketCAN driver, HAL, loop runners and the fopid-ctrl executable.
+# Linux board: HAL over the hosted SocketCAN endpoint, receive filters, loop runners and fopid-ctrl.
 add_library(fopid_board_linux STATIC rx_filters.cpp linux_hal.cpp jitter_stats.cpp)
 target_link_libraries(fopid_board_linux PUBLIC fopid_fw_app fopid_hosted fopid_common)
 target_include_directories(fopid_board_linux PUBLIC "${FOPID_SOURCE_ROOT}")
