@@ -37,11 +37,13 @@ double mono_ms() {
 
 int main(int argc, char** argv) {
   CLI::App app{"fopid-bus-record: record a CAN bus into a candump -L log, in batches"};
-  std::string iface, out_path;
+  std::string iface, out_path, ready_path;
   int batch_ms = 20;
   app.add_option("--iface", iface, "CAN interface")->required();
   app.add_option("--out", out_path, "candump -L log to write")->required();
   app.add_option("--batch-ms", batch_ms, "longest pause between two reads, ms")->check(CLI::Range(1, 1000));
+  app.add_option("--ready", ready_path,
+                 "create this (empty) file once the socket listens, so a script can start the senders after it");
   if (const auto code = fopid::hosted::parse_command_line(app, argc, argv, "fopid-bus-record")) return *code;
   struct sigaction sa {};
   sa.sa_handler = on_signal;
@@ -66,6 +68,15 @@ int main(int argc, char** argv) {
   } catch (const fopid::hosted::FileError& e) {
     std::fprintf(stderr, "fopid-bus-record: %s\n", e.what());
     return 1;
+  }
+  if (!ready_path.empty()) {
+    // Every frame sent from now on is queued for us: a script waits for this file instead of
+    // guessing how long a loaded guest takes to start a process.
+    std::FILE* ready = std::fopen(ready_path.c_str(), "w");
+    if (ready == nullptr || std::fclose(ready) != 0) {
+      std::fprintf(stderr, "fopid-bus-record: cannot create the ready file %s\n", ready_path.c_str());
+      return 1;
+    }
   }
   std::FILE* out = log->stream();
   static char buffer[1 << 20];

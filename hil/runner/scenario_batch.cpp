@@ -71,8 +71,14 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
     if (opt.bus_log != BatchOptions::BusLog::none) {
       dump_start = opt.bus_log == BatchOptions::BusLog::candump
                        ? std::string("candump -L \"$iface\" > \"$d/bus.log\" 2>\"$d/bus_log.err\" &\n")
-                       : sh_quote(opt.recorder_path) + " --iface \"$iface\" --out \"$d/bus.log\" 2>\"$d/bus_log.err\" &\n";
+                       : sh_quote(opt.recorder_path) + " --iface \"$iface\" --out \"$d/bus.log\" --ready \"$d/bus_log.ready\" 2>\"$d/bus_log.err\" &\n";
       dump_start += "dump=$!\n";
+      if (opt.bus_log == BatchOptions::BusLog::batched) {
+        // The controller's INIT-step frames go out as soon as it starts: the recorder must be
+        // listening first, however long the guest takes to start it (at most 20 s, then the
+        // run goes on and the bus-log check reports what is missing).
+        dump_start += "n=0; while [ ! -e \"$d/bus_log.ready\" ] && [ $n -lt 2000 ]; do n=$((n + 1)); sleep 0.01; done\n";
+      }
       dump_stop = "kill -INT $dump 2>/dev/null; wait $dump; echo $? > \"$d/bus_log.rc\"\n";
     }
     script += fmt::format(

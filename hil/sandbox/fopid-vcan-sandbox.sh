@@ -289,7 +289,13 @@ run_qemu() {  # ACCEL; sets guest_rc
   # QEMU's option syntax doubles commas inside values.
   local q_results=${results//,/,,}
   # norandmaps: a dynamically linked program starts in 12 ms instead of 45 ms under TCG.
-  local append="console=ttyS0 quiet panic=-1 norandmaps${qemu_append:+ $qemu_append} -- \"$results\" \"$sb/init.sh\""
+  # Boot time (initcall_debug under TCG): the crypto self-tests, the X.509 list for module
+  # signatures (not enforced by this kernel), compressed swap, the SP800-108 KDF and
+  # encrypted-key self-tests and the PS/2 probe are the largest initcalls the guest does not
+  # need; leaving them out took boot-to-vcan from 3.4-4.1 s to 2.95-3.35 s on an idle 2-core
+  # machine.
+  local fast_boot="cryptomgr.notests initcall_blacklist=init_zswap,crypto_kdf108_init,init_encrypted,load_system_certificate_list,i8042_init"
+  local append="console=ttyS0 quiet panic=-1 norandmaps $fast_boot${qemu_append:+ $qemu_append} -- \"$results\" \"$sb/init.sh\""
   local krc=0
   local started=0
   {
