@@ -252,18 +252,19 @@ run_uml() {  # sets guest_rc
 
 # --- QEMU path -------------------------------------------------------------------------------
 qemu_kernel_dir=""
-qemu_unavailable() {  # prints why QEMU cannot be used here, or nothing
-  command -v "$qemu" >/dev/null 2>&1 || { echo "'$qemu' not found (install Debian package qemu-system-x86)"; return; }
+qemu_unavailable() {  # sets why (empty: usable) and qemu_kernel_dir
+  why=""
+  command -v "$qemu" >/dev/null 2>&1 || { why="'$qemu' not found (install Debian package qemu-system-x86)"; return; }
   local out
   if ! out=$("$here/fopid-guest-kernel" dir 2>&1); then
-    echo "the guest kernel is not prepared: $(printf '%s' "$out" | tail -n 1) (run '$here/fopid-guest-kernel install')"; return
+    why="the guest kernel is not prepared: $(printf '%s' "$out" | tail -n 1) (run '$here/fopid-guest-kernel install')"; return
   fi
   qemu_kernel_dir=$(printf '%s\n' "$out" | head -n 1)
-  [ -f "$guest_initramfs" ] || { echo "'$guest_initramfs' not found (build the fopid-guest-initramfs target)"; return; }
-  [ -x "$guest_init" ] || { echo "guest init '$guest_init' not found (build the fopid-guest-init target)"; return; }
+  [ -f "$guest_initramfs" ] || { why="'$guest_initramfs' not found (build the fopid-guest-initramfs target)"; return; }
+  [ -x "$guest_init" ] || { why="guest init '$guest_init' not found (build the fopid-guest-init target)"; return; }
   # The kernel's command line passes both paths to /init in double quotes.
-  case "$results$sb" in *'"'*|*'\'*) echo "the results path may not contain '\"' or '\\' for the QEMU guest"; return ;; esac
-  [ ${#results} -le 900 ] || { echo "the results path is longer than the guest kernel's command line allows"; return; }
+  case "$results$sb" in *'"'*|*'\'*) why="the results path may not contain '\"' or '\\' for the QEMU guest"; return ;; esac
+  [ ${#results} -le 900 ] || { why="the results path is longer than the guest kernel's command line allows"; return; }
 }
 
 qemu_accelerator() {
@@ -297,7 +298,6 @@ run_qemu() {  # ACCEL; sets guest_rc
   local fast_boot="cryptomgr.notests initcall_blacklist=init_zswap,crypto_kdf108_init,init_encrypted,load_system_certificate_list,i8042_init"
   local append="console=ttyS0 quiet panic=-1 norandmaps $fast_boot${qemu_append:+ $qemu_append} -- \"$results\" \"$sb/init.sh\""
   local krc=0
-  local started=0
   {
     timeout --kill-after=5 "$timeout_s" "$qemu" -machine pc -accel "$accel" -cpu "$cpu" -smp 1 -m "$qemu_mem" \
       -nodefaults -no-user-config -display none -monitor none -serial stdio -no-reboot \
@@ -355,10 +355,8 @@ try_uml() {  # AUTO(0|1); 0: ran (guest_rc set); 1: passed over
 }
 try_qemu() {
   local why
-  why=$(qemu_unavailable)
+  qemu_unavailable
   if [ -n "$why" ]; then pass_over qemu "$why"; return 1; fi
-  # qemu_unavailable ran in a subshell: find the kernel directory again in this one.
-  qemu_kernel_dir=$("$here/fopid-guest-kernel" dir | head -n 1)
   local accel
   accel=$(qemu_accelerator)
   choose qemu "$accel"
