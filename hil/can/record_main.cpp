@@ -18,6 +18,7 @@
 
 #include "common/hosted/atomic_file.hpp"
 #include "common/hosted/command_line.hpp"
+#include "common/hosted/ready_file.hpp"
 #include "common/hosted/socketcan.hpp"
 #include "hil/can/bus_recorder.hpp"
 #include "hil/can/candump_log.hpp"
@@ -69,14 +70,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fopid-bus-record: %s\n", e.what());
     return 1;
   }
-  if (!ready_path.empty()) {
-    // Every frame sent from now on is queued for us: a script waits for this file instead of
-    // guessing how long a loaded guest takes to start a process.
-    std::FILE* ready = std::fopen(ready_path.c_str(), "w");
-    if (ready == nullptr || std::fclose(ready) != 0) {
-      std::fprintf(stderr, "fopid-bus-record: cannot create the ready file %s\n", ready_path.c_str());
-      return 1;
-    }
+  // Every frame sent from now on is queued for us.
+  if (!ready_path.empty() && !fopid::hosted::create_ready_file(ready_path, error)) {
+    std::fprintf(stderr, "fopid-bus-record: %s\n", error.c_str());
+    return 1;
   }
   std::FILE* out = log->stream();
   static char buffer[1 << 20];

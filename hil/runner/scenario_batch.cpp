@@ -50,7 +50,11 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
     error = "cannot create " + opt.out_dir + ": " + ec.message();
     return false;
   }
-  std::string script = "iface=\"$FOPID_CAN_IFACE\"\n";
+  // wait_ready FILE PID: until the program PID created FILE (it listens then), it ended, or 20 s
+  // passed; a run that goes on without it fails its own checks (missing frames, no handshake).
+  std::string script =
+      "iface=\"$FOPID_CAN_IFACE\"\n"
+      "wait_ready() { n=0; while [ ! -e \"$1\" ] && kill -0 \"$2\" 2>/dev/null && [ $n -lt 2000 ]; do n=$((n + 1)); sleep 0.01; done; }\n";
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const auto& s = scenarios[i];
     const std::string d = opt.out_dir + "/" + s.name;
@@ -66,7 +70,7 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
     }
     // Idle steps exist for silent plants; a long default keeps a slow guest from inserting one.
     if (!has_idle && !s.realtime) ctrl += " --idle-step-ms 2000";
-    ctrl += " --quiet --stats \"$d/ctrl_stats.json\"";
+    ctrl += " --quiet --stats \"$d/ctrl_stats.json\" --ready \"$d/ctrl.ready\"";
     std::string dump_start, dump_stop;
     if (opt.bus_log != BatchOptions::BusLog::none) {
       dump_start = opt.bus_log == BatchOptions::BusLog::candump
@@ -75,9 +79,8 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
       dump_start += "dump=$!\n";
       if (opt.bus_log == BatchOptions::BusLog::batched) {
         // The controller's INIT-step frames go out as soon as it starts: the recorder must be
-        // listening first, however long the guest takes to start it (at most 20 s, then the
-        // run goes on and the bus-log check reports what is missing).
-        dump_start += "n=0; while [ ! -e \"$d/bus_log.ready\" ] && [ $n -lt 2000 ]; do n=$((n + 1)); sleep 0.01; done\n";
+        // listening first, however long the guest takes to start it.
+        dump_start += "wait_ready \"$d/bus_log.ready\" $dump\n";
       }
       dump_stop = "kill -INT $dump 2>/dev/null; wait $dump; echo $? > \"$d/bus_log.rc\"\n";
     }
@@ -86,7 +89,7 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
         "{dump_start}"
         "{ctrl} > \"$d/ctrl.log\" 2>&1 &\n"
         "ctrl=$!\n"
-        "sleep 0.1\n"
+        "wait_ready \"$d/ctrl.ready\" $ctrl\n"
         "{plant} --scenario {scen} --iface \"$iface\" --out \"$d\" > \"$d/plant.log\" 2>&1\n"
         "echo $? > \"$d/plant.rc\"\n"
         "kill -INT $ctrl 2>/dev/null; wait $ctrl; echo $? > \"$d/ctrl.rc\"\n"

@@ -294,8 +294,10 @@ run_qemu() {  # ACCEL; sets guest_rc
   # signatures (not enforced by this kernel), compressed swap, the SP800-108 KDF and
   # encrypted-key self-tests and the PS/2 probe are the largest initcalls the guest does not
   # need; leaving them out took boot-to-vcan from 3.4-4.1 s to 2.95-3.35 s on an idle 2-core
-  # machine.
-  local fast_boot="cryptomgr.notests initcall_blacklist=init_zswap,crypto_kdf108_init,init_encrypted,load_system_certificate_list,i8042_init"
+  # machine. acpi=noirq: routing each virtio-pci device's INTx through the ACPI link objects
+  # runs their AML under TCG (120 ms a device); the BIOS's PCI IRQ table gives the same
+  # interrupts at once (virtio_pci_driver_init 250 ms -> 8-13 ms).
+  local fast_boot="cryptomgr.notests acpi=noirq initcall_blacklist=init_zswap,crypto_kdf108_init,init_encrypted,load_system_certificate_list,i8042_init"
   local append="console=ttyS0 quiet panic=-1 norandmaps $fast_boot${qemu_append:+ $qemu_append} -- \"$results\" \"$sb/init.sh\""
   local krc=0
   {

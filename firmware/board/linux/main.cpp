@@ -19,6 +19,7 @@
 #include "common/can/bus_load.hpp"
 #include "common/hosted/atomic_file.hpp"
 #include "common/hosted/command_line.hpp"
+#include "common/hosted/ready_file.hpp"
 #include "common/hosted/coeff_file.hpp"
 #include "common/hosted/socketcan.hpp"
 #include "firmware/app/app_flags.hpp"
@@ -51,6 +52,7 @@ struct Options {
   int idle_step_ms = 100;
   int priority = 80;
   std::string stats;
+  std::string ready;
   bool quiet = false;
   fw::AppOptions app;
 };
@@ -71,6 +73,8 @@ void add_flags(CLI::App& cli, Options& o) {
       ->check(CLI::Range(0, 60000));
   cli.add_option("--priority", o.priority, "SCHED_FIFO priority in realtime mode")->check(CLI::Range(1, 99));
   cli.add_option("--stats", o.stats, "write the run summary as JSON to this file (atomically)");
+  cli.add_option("--ready", o.ready,
+                 "create this (empty) file once the socket listens, so a script can start the plant after it");
   cli.add_flag("--quiet", o.quiet, "no summary on stdout, no warnings");
 }
 
@@ -169,6 +173,11 @@ int run(const Options& o, const hosted::CoeffFile& file, const fw::AppConfig& cf
                                                     cfg.derivative_on, file.error_full_scale, file.command_full_scale);
   lc::LinuxHal hal(bus, o.app.realtime ? lc::LinuxHal::Clock::monotonic : lc::LinuxHal::Clock::step);
   fw::ControlApp<typename fw::LawSet<R>::Law> app(hal, cfg, laws->designs(), laws->count());
+  std::string ready_error;
+  if (!o.ready.empty() && !hosted::create_ready_file(o.ready, ready_error)) {
+    std::cerr << "fopid-ctrl: " << ready_error << "\n";
+    return 1;
+  }
 
   struct sigaction sa {};
   sa.sa_handler = on_signal;
