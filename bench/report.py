@@ -122,9 +122,12 @@ def main():
                 p = im[part]
                 md.append(f"| QEMU {im['core']} {im['realization']} N = {im['order']}, {label} (instructions, ±40) | "
                           f"{p['min']} / {p['median']} / {p['max']} (min / median / max) |")
+    runs_by_name = {}
     for b in sil["benchmarks"]:
+        runs_by_name.setdefault(b.get("name", ""), []).append(b)
+    for name, runs in runs_by_name.items():
+        b = runs[0]
         c = b.get("counters", {})
-        name = b.get("name", "")
         variant = (", no bus log" if "NoBusLog" in name
                    else ", whole bus logged by candump -L" if "Candump" in name
                    else ", QEMU guest, whole bus logged by fopid-bus-record" if "Qemu" in name
@@ -133,9 +136,18 @@ def main():
             variant += f", {b['label']}"
         if "error" in b:
             md.append(f"| SIL 10 s lockstep incl. sandbox boot{variant} (`bench_sil_lockstep`) | error: {b['error']} |")
-        else:
+        elif len(runs) == 1:
             md.append(f"| SIL 10 s lockstep incl. sandbox boot{variant}, wall (`bench_sil_lockstep`) | {b['real_time']:.2f} s "
                       f"(boot to vcan {c.get('boot_to_vcan_s', float('nan')):.2f} s, scenario {c.get('scenario_s', float('nan')):.2f} s) |")
+        else:
+            def spread(values):
+                v = sorted(values)
+                return f"{v[0]:.2f} / {v[len(v) // 2]:.2f} / {v[-1]:.2f}"
+            ok = [r for r in runs if "error" not in r]
+            md.append(f"| SIL 10 s lockstep incl. sandbox boot{variant}, wall, min / median / max of {len(ok)} runs "
+                      f"(`bench_sil_lockstep`) | {spread(r['real_time'] for r in ok)} s (boot to vcan "
+                      f"{spread(r['counters'].get('boot_to_vcan_s', float('nan')) for r in ok)} s, scenario "
+                      f"{spread(r['counters'].get('scenario_s', float('nan')) for r in ok)} s) |")
     rt = res["sil_realtime"]
     if rt:
         md.append(f"| SIL real time 1 kHz, plant wake-up lateness p50 / p99 / max | {rt['plant_wakeup_late_p50_us']:.0f} / "

@@ -68,13 +68,15 @@ void BM_SilLockstep10sNoBusLog(benchmark::State& state) { run_bench(state, "--bu
 // The whole bus logged by can-utils' candump -L, which reads frame by frame.
 void BM_SilLockstep10sCandump(benchmark::State& state) { run_bench(state, "--bus-log candump"); }
 
-// The same as BM_SilLockstep10s through the QEMU guest (KVM where it is real, else TCG).
+// The same as BM_SilLockstep10s through the QEMU guest (KVM where it is real, else TCG). A TCG
+// guest's speed on a shared 2-core machine swings by up to 1.5x from one run to the next, so
+// this one runs 5 times and the report gives min / median / max.
 void BM_SilLockstep10sQemu(benchmark::State& state) { run_bench(state, "--sandbox qemu"); }
 
 BENCHMARK(BM_SilLockstep10s)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_SilLockstep10sNoBusLog)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_SilLockstep10sCandump)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
-BENCHMARK(BM_SilLockstep10sQemu)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_SilLockstep10sQemu)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(5)->UseRealTime();
 
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "common/hosted/atomic_file.hpp"
+#include "common/hosted/error_text.hpp"
 #include "common/hosted/command_line.hpp"
 #include "common/hosted/socketcan.hpp"
 #include "hil/runner/plant_loop.hpp"
@@ -54,9 +55,11 @@ int main(int argc, char** argv) {
   const std::vector<fopid::hil::AssertionResult> verdicts = fopid::hil::evaluate_assertions(s, r, m);
   const auto j = fopid::hil::metrics_json(s, r, m, verdicts);
   const std::string base = out_dir + "/";
-  if (!fopid::hosted::write_file_atomically(base + "trace.csv", fopid::hil::trace_csv(r), error) ||
-      !fopid::hosted::write_file_atomically(base + "frames.log", fopid::hil::frames_log(r), error) ||
-      !fopid::hosted::write_file_atomically(base + "metrics.json", j.dump(2) + "\n", error)) {
+  fopid::hosted::OutputSet outputs;
+  outputs.add(base + "trace.csv", fopid::hil::trace_csv(r));
+  outputs.add(base + "frames.log", fopid::hil::frames_log(r));
+  outputs.add(base + "metrics.json", j.dump(2) + "\n");
+  if (!fopid::hosted::as_error_text<fopid::hosted::FileError>(error, [&] { outputs.commit(); })) {
     std::fprintf(stderr, "fopid-hil-plant: %s\n", error.c_str());
     return 1;
   }

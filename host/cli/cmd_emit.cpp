@@ -241,8 +241,11 @@ void run(const EmitArgs& a) {
   std::filesystem::create_directories(a.out, ec);
   if (ec) throw UsageError(fmt::format("--out: cannot create '{}': {}", a.out, ec.message()));
   const std::filesystem::path dir(a.out);
-  hosted::write_file_atomically(dir / (a.name + ".json"), json);
-  hosted::write_file_atomically(dir / (a.name + ".h"), header);
+  // The header and its JSON describe one design: they appear together or not at all.
+  hosted::OutputSet outputs;
+  outputs.add(dir / (a.name + ".json"), json);
+  outputs.add(dir / (a.name + ".h"), header);
+  outputs.commit();
   summary += fmt::format("wrote {} and {}\n", (dir / (a.name + ".h")).string(), (dir / (a.name + ".json")).string());
   std::fwrite(summary.data(), 1, summary.size(), stdout);
 }

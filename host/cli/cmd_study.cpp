@@ -60,10 +60,12 @@ void run(const StudyArgs& a) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw UsageError(fmt::format("--out: cannot create '{}': {}", a.tune.out, ec.message()));
-  hosted::write_file_atomically(dir / "study.csv", tune::study_csv(r));
   const auto j = tune::study_json(base, r);
-  hosted::write_file_atomically(dir / "study.json", j.dump(2) + "\n");
-  hosted::write_file_atomically(dir / "study_box.dat", tune::study_box_data(r));
+  hosted::OutputSet outputs;
+  outputs.add(dir / "study.csv", tune::study_csv(r));
+  outputs.add(dir / "study.json", j.dump(2) + "\n");
+  outputs.add(dir / "study_box.dat", tune::study_box_data(r));
+  outputs.commit();
   render_gnuplot(dir, "study_box.gp", tune::study_box_script(r, "study_box.dat", "study_box.png"),
                  "study_box.png");
   if (!a.tune.quiet) {

@@ -69,9 +69,12 @@ void run(const TuneArgs& a) {
   if (ec) throw UsageError(fmt::format("--out: cannot create '{}': {}", a.out, ec.message()));
   const std::string csv = tune::pareto_csv(r.front);
   const std::string own = fmt::format("pareto_{}.csv", tune::controller_name(c.controller));
-  hosted::write_file_atomically(dir / own, csv);
-  hosted::write_file_atomically(dir / "pareto.csv", csv);
-  hosted::write_file_atomically(dir / "run.json", tune::run_json(c, r).dump(2) + "\n");
+  // A front and the run record that produced it appear together or not at all.
+  hosted::OutputSet outputs;
+  outputs.add(dir / own, csv);
+  outputs.add(dir / "pareto.csv", csv);
+  outputs.add(dir / "run.json", tune::run_json(c, r).dump(2) + "\n");
+  outputs.commit();
 
   std::vector<tune::PlotFront> fronts;
   if (fs::exists(dir / "pareto_fopid.csv")) fronts.push_back({"pareto_fopid.csv", "FOPID front (this tool)"});

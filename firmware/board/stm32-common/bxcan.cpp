@@ -64,16 +64,6 @@ bool Driver::start(const BitTiming& timing, const FilterPlan& filters) {
   return wait_for(base_ + reg::kMsr, bit::kMsrInak, 0);
 }
 
-void Driver::push(const can::Frame& frame) {
-  const std::uint32_t head = head_;
-  if (head - tail_ == kRxRing) {
-    ++counters_.rx_ring_drops;
-    return;
-  }
-  ring_[head % kRxRing] = frame;
-  head_ = head + 1;
-}
-
 void Driver::on_rx0_interrupt() {
   const std::uintptr_t rf0r = base_ + reg::kRf0r;
   if ((reg32(rf0r) & bit::kRf0rFovr) != 0) {
@@ -91,7 +81,7 @@ void Driver::on_rx0_interrupt() {
     store_bytes(f.data + 4, reg32(base_ + reg::kRdh0r));
     reg32(rf0r) = bit::kRf0rRfom;  // release the output mailbox
     ++counters_.rx_frames;
-    push(f);
+    rx_.push_data(f);
   }
 }
 
@@ -111,16 +101,10 @@ void Driver::on_status_change_interrupt() {
   // LEC is sticky until software writes it; 7 means "no new error since last write".
   write_field(base_ + reg::kEsr, bit::kEsrLecMask, 7u << 4);
   ++counters_.error_events;
-  push(f);
+  rx_.push_error(f);
 }
 
-bool Driver::receive(can::Frame& out) {
-  const std::uint32_t tail = tail_;
-  if (tail == head_) return false;
-  out = ring_[tail % kRxRing];
-  tail_ = tail + 1;
-  return true;
-}
+bool Driver::receive(can::Frame& out) { return rx_.receive(out); }
 
 bool Driver::transmit(const can::Frame& frame) {
   const std::uint32_t tsr = reg32(base_ + reg::kTsr);

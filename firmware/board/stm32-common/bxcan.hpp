@@ -1,15 +1,17 @@
 #pragma once
 // Register-level driver of ST's bxCAN (CAN1 of STM32F1 and STM32F4: the same cell). Received data
-// frames are drained from FIFO 0 by the RX0 interrupt into a single-producer single-consumer
-// ring, so the control step never waits on the bus and a burst of up to kRxRing frames between
-// two steps is not lost in the 3-deep hardware FIFO. Errors (bus-off, passive, warning, last
-// error code) are reported as error frames through the same ring, like SocketCAN error frames.
+// frames are drained from FIFO 0 by the RX0 interrupt into a ring, so the control step never
+// waits on the bus and a burst of up to RxQueues::kDataRing frames between two steps is not lost
+// in the 3-deep hardware FIFO. Errors (bus-off, passive, warning, last error code) are reported
+// as error frames, like SocketCAN error frames, through a second ring that only the
+// status-change interrupt fills: the two interrupts preempt each other (rx_queues.hpp).
 #include <cstddef>
 #include <cstdint>
 
 #include "common/can/frame.hpp"
 #include "firmware/board/stm32-common/bxcan_filters.hpp"
 #include "firmware/board/stm32-common/bxcan_timing.hpp"
+#include "firmware/board/stm32-common/rx_queues.hpp"
 
 namespace fopid::board::bxcan {
 
@@ -75,19 +77,20 @@ inline constexpr std::uint32_t kErrorBusOff = 0x040;     // CAN_ERR_BUSOFF
 inline constexpr std::uint32_t kErrorController = 0x004; // CAN_ERR_CRTL (warning / passive)
 inline constexpr std::uint32_t kErrorProtocol = 0x008;   // CAN_ERR_PROT (last error code set)
 
+// Each field has one writer (the RX0 handler, the SCE handler, or thread mode), so no update
+// is lost when the handlers nest.
 struct Counters {
-  std::uint32_t rx_frames = 0;
-  std::uint32_t rx_ring_drops = 0;      // ring full: the application did not keep up
-  std::uint32_t rx_fifo_overruns = 0;   // hardware FIFO overrun (interrupt latency)
-  std::uint32_t tx_frames = 0;
-  std::uint32_t tx_no_mailbox = 0;
-  std::uint32_t error_events = 0;
+  std::uint32_t rx_frames = 0;          // RX0 handler
+  std::uint32_t rx_ring_drops = 0;      // RX0 handler: data ring full, the application did not keep up
+  std::uint32_t rx_fifo_overruns = 0;   // RX0 handler: hardware FIFO overrun (interrupt latency)
+  std::uint32_t tx_frames = 0;          // thread mode
+  std::uint32_t tx_no_mailbox = 0;      // thread mode
+  std::uint32_t error_events = 0;       // SCE handler
+  std::uint32_t error_ring_drops = 0;   // SCE handler: error ring full
 };
 
 class Driver {
  public:
-  static constexpr std::size_t kRxRing = 16;  // power of two
-
   explicit Driver(std::uintptr_t base) : base_(base) {}
 
   // Leaves sleep, enters initialisation, programs timing and filters, joins the bus. The clock
@@ -105,14 +108,16 @@ class Driver {
   // put the safe command on the bus before the watchdog resets the core.
   void force_transmit(const can::Frame& frame);
 
-  const Counters& counters() const { return counters_; }
+  Counters counters() const {
+    Counters c = counters_;
+    c.rx_ring_drops = rx_.data_drops();
+    c.error_ring_drops = rx_.error_drops();
+    return c;
+  }
 
  private:
-  void push(const can::Frame& frame);
   std::uintptr_t base_;
-  can::Frame ring_[kRxRing];
-  volatile std::uint32_t head_ = 0;  // written by the interrupt only
-  volatile std::uint32_t tail_ = 0;  // written by the consumer only
+  RxQueues<> rx_;
   Counters counters_;
 };
 

@@ -1,7 +1,13 @@
 #include "common/hosted/atomic_file.hpp"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
+#include <functional>
 
 #include <cstdio>
 #include <filesystem>
@@ -72,4 +78,151 @@ TEST(AtomicFile, ErrorTextOverloadReportsInsteadOfThrowing) {
   std::string error;
   EXPECT_FALSE(fopid::hosted::write_file_atomically("/nonexistent_dir_fopid/x.txt", "x", error));
   EXPECT_NE(error.find("/nonexistent_dir_fopid/x.txt"), std::string::npos) << error;
+}
+
+namespace {
+
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const char* name) : path(fs::temp_directory_path() / (std::string(name) + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+  int entries() const {
+    int n = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(path)) ++n;
+    return n;
+  }
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const fopid::hosted::FileError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(AtomicFile, AReplacedFileKeepsItsPermissionBits) {
+  TempDir d("fopid_atomic_mode");
+  const fs::path f = d.path / "secret.json";
+  fopid::hosted::write_file_atomically(f, "old\n");
+  fs::permissions(f, fs::perms::owner_read | fs::perms::owner_write);
+  fopid::hosted::write_file_atomically(f, "new\n");
+  EXPECT_EQ(slurp(f), "new\n");
+  EXPECT_EQ(fs::status(f).permissions() & fs::perms::all, fs::perms::owner_read | fs::perms::owner_write);
+  fs::permissions(f, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec);
+  fopid::hosted::write_file_atomically(f, "newer\n");
+  EXPECT_EQ(fs::status(f).permissions() & fs::perms::all, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec);
+}
+
+TEST(AtomicFile, ASymlinkIsWrittenThroughAndStaysALink) {
+  TempDir d("fopid_atomic_link");
+  fs::create_directories(d.path / "real");
+  fopid::hosted::write_file_atomically(d.path / "real" / "out.h", "old\n");
+  fs::create_symlink("real/out.h", d.path / "link.h");
+  fs::create_symlink("link.h", d.path / "link2.h");  // a chain of two
+  fopid::hosted::write_file_atomically(d.path / "link2.h", "new\n");
+  EXPECT_TRUE(fs::is_symlink(d.path / "link.h"));
+  EXPECT_TRUE(fs::is_symlink(d.path / "link2.h"));
+  EXPECT_EQ(slurp(d.path / "real" / "out.h"), "new\n");
+  EXPECT_EQ(d.entries(), 3);
+}
+
+TEST(AtomicFile, ADanglingSymlinkCreatesTheFileItNames) {
+  TempDir d("fopid_atomic_dangling");
+  fs::create_symlink("made.txt", d.path / "link.txt");
+  fopid::hosted::write_file_atomically(d.path / "link.txt", "x\n");
+  EXPECT_TRUE(fs::is_symlink(d.path / "link.txt"));
+  EXPECT_EQ(slurp(d.path / "made.txt"), "x\n");
+}
+
+TEST(AtomicFile, ACharacterDeviceIsWrittenInPlace) {
+  fopid::hosted::write_file_atomically("/dev/null", "discarded\n");
+  struct stat st {};
+  ASSERT_EQ(::stat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode)) << "/dev/null must stay a device";
+}
+
+TEST(AtomicFile, StdoutIsWrittenInPlaceWhateverItIs) {
+  TempDir d("fopid_atomic_stdout");
+  const fs::path f = d.path / "captured.txt";
+  std::fflush(stdout);
+  const int saved = ::dup(1);
+  const int fd = ::open(f.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ASSERT_GE(fd, 0);
+  ::dup2(fd, 1);
+  ::close(fd);
+  const std::string error = message_of([] { fopid::hosted::write_file_atomically("/dev/stdout", "to stdout\n"); });
+  ::dup2(saved, 1);
+  ::close(saved);
+  EXPECT_EQ(error, "(no error)");
+  EXPECT_EQ(slurp(f), "to stdout\n");
+  EXPECT_EQ(d.entries(), 1) << "no temporary beside the redirected file";
+}
+
+TEST(AtomicFile, ADirectoryOrFifoIsRefusedSayingWhatItIs) {
+  TempDir d("fopid_atomic_refused");
+  fs::create_directories(d.path / "dir");
+  EXPECT_NE(message_of([&] { fopid::hosted::write_file_atomically(d.path / "dir", "x"); }).find("it is a directory"),
+            std::string::npos);
+  ASSERT_EQ(::mkfifo((d.path / "fifo").c_str(), 0600), 0);
+  EXPECT_NE(message_of([&] { fopid::hosted::write_file_atomically(d.path / "fifo", "x"); }).find("it is a FIFO"),
+            std::string::npos);
+  EXPECT_TRUE(fs::is_directory(d.path / "dir"));
+  EXPECT_TRUE(fs::is_fifo(d.path / "fifo"));
+  EXPECT_EQ(d.entries(), 2) << "no temporary left";
+}
+
+TEST(OutputSet, AFailingMemberLeavesEveryMemberAsItWas) {
+  TempDir d("fopid_atomic_set");
+  fopid::hosted::write_file_atomically(d.path / "b1.json", "old json\n");
+  fs::create_directories(d.path / "b1.h");  // the header cannot be written
+  fopid::hosted::OutputSet set;
+  set.add(d.path / "b1.json", "new json\n");
+  set.add(d.path / "b1.h", "new header\n");
+  EXPECT_NE(message_of([&] { set.commit(); }).find("b1.h"), std::string::npos);
+  EXPECT_EQ(slurp(d.path / "b1.json"), "old json\n");
+  EXPECT_EQ(d.entries(), 2) << "no temporary left";
+}
+
+TEST(OutputSet, AllMembersAppearTogether) {
+  TempDir d("fopid_atomic_set_ok");
+  fopid::hosted::OutputSet set;
+  set.add(d.path / "a.csv", "a\n");
+  set.add(d.path / "b.json", "b\n");
+  set.commit();
+  EXPECT_EQ(slurp(d.path / "a.csv"), "a\n");
+  EXPECT_EQ(slurp(d.path / "b.json"), "b\n");
+  EXPECT_EQ(d.entries(), 2);
+}
+
+TEST(AtomicFile, ATerminationSignalLeavesNoTemporary) {
+  TempDir d("fopid_atomic_signal");
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      fopid::hosted::AtomicFile f(d.path / "run.json");
+      f.write("half of it");
+      ::raise(sig);
+      ::_exit(0);  // not reached when the signal ends the process
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the signal still ends the program";
+    EXPECT_EQ(WTERMSIG(status), sig);
+    EXPECT_EQ(d.entries(), 0) << "signal " << sig << " left a temporary";
+  }
 }

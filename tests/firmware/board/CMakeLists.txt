@@ -7,6 +7,7 @@ endif()
 fopid_add_gtest(test_bxcan_timing unit test_bxcan_timing.cpp LIBS fopid_common)
 fopid_add_gtest(test_bxcan_filters unit test_bxcan_filters.cpp LIBS fopid_common)
 fopid_add_gtest(test_frame_record unit test_frame_record.cpp LIBS fopid_common)
+fopid_add_gtest(test_rx_queues unit test_rx_queues.cpp LIBS fopid_common)
 
 # The coefficient tables of the firmware images and PIL tests (see pil_designs.cpp).
 add_executable(fopid-pil-designs pil_designs.cpp)

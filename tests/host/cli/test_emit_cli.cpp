@@ -136,3 +136,37 @@ TEST(CliEvaluateDiscrete, ReportsTheSampledLoop) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_TRUE(bad.out.empty());
 }
+
+// The header and the JSON appear together or not at all: a header that cannot be written (a
+// folder stands at its name) leaves the old JSON as it was, and the run exits 2.
+TEST(CliEmit, HeaderAndJsonAppearTogetherOrNotAtAll) {
+  const fs::path out = scratch() / "set";
+  fs::create_directories(out / "avr.h");
+  std::ofstream(out / "avr.json") << "old\n";
+  const CliRun r = run("emit " + kB1 + " --ts 0.001 --band 0.01,1000 --name avr --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find("avr.h"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("directory"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(out / "avr.json"), "old\n");
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(out)) ++entries;
+  EXPECT_EQ(entries, 2) << "no temporary left";
+}
+
+// An output that is a symbolic link (a header linked into the user's firmware tree) is written
+// through, the link stays, and a read-only-for-others file keeps its mode.
+TEST(CliEmit, WritesThroughALinkAndKeepsTheMode) {
+  const fs::path out = scratch() / "link";
+  const fs::path tree = scratch() / "firmware_tree";
+  fs::create_directories(out);
+  fs::create_directories(tree);
+  std::ofstream(tree / "avr.h") << "old\n";
+  fs::permissions(tree / "avr.h", fs::perms::owner_read | fs::perms::owner_write);
+  fs::create_symlink(tree / "avr.h", out / "avr.h");
+  const CliRun r = run("emit " + kB1 + " --ts 0.001 --band 0.01,1000 --name avr --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(out / "avr.h"));
+  EXPECT_NE(slurp(tree / "avr.h").find("namespace avr {"), std::string::npos);
+  EXPECT_EQ(fs::status(tree / "avr.h").permissions() & fs::perms::all, fs::perms::owner_read | fs::perms::owner_write);
+}
