@@ -1,8 +1,14 @@
 #include "common/hosted/coeff_file.hpp"
 
+#include "common/hosted/input_file.hpp"
+
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -141,9 +147,9 @@ CoeffFile parse_coeff_json(const std::string& text, const std::string& origin) {
   const Ctx c{origin};
   json doc;
   try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw CoeffError(origin + ": not valid JSON: " + e.what());
+    doc = parse_json_input(text, origin, "");
+  } catch (const InputError& e) {
+    throw CoeffError(e.what());
   }
   CoeffFile f;
   f.path = origin;
@@ -192,11 +198,16 @@ CoeffFile parse_coeff_json(const std::string& text, const std::string& origin) {
 }
 
 CoeffFile load_coeff_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw CoeffError(path + ": cannot open the coefficient file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_coeff_json(ss.str(), path);
+  if (::access(path.c_str(), R_OK) != 0) {
+    throw CoeffError(path + ": cannot open the coefficient file: " + std::strerror(errno));
+  }
+  std::string text;
+  try {
+    text = read_input_file(path, "", "the coefficient file");
+  } catch (const InputError& e) {
+    throw CoeffError(e.what());
+  }
+  return parse_coeff_json(text, path);
 }
 
 const char* branch_kind_name(runtime::BranchKind kind) {

@@ -1,5 +1,7 @@
 #include "common/hosted/plant_json.hpp"
 
+#include "common/hosted/input_file.hpp"
+
 #include <array>
 #include <fstream>
 #include <sstream>
@@ -53,16 +55,7 @@ AvrPlantParams plant_from_json(const json& j, const AvrPlantParams& base, const 
 AvrPlantParams plant_from_json(const json& j, const std::string& where) { return plant_from_json(j, AvrPlantParams{}, where); }
 
 AvrPlantParams load_plant(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("cannot read plant file '" + file.string() + "'");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  json j;
-  try {
-    j = json::parse(buf.str());
-  } catch (const json::parse_error& e) {
-    throw InputError("plant file '" + file.string() + "' is not valid JSON: " + e.what());
-  }
+  const json j = parse_json_input(read_input_file(file.string(), "", "plant file"), file.string(), "");
   try {
     return plant_from_json(j);
   } catch (const InputError& e) {

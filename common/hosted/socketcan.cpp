@@ -1,5 +1,7 @@
 #include "common/hosted/socketcan.hpp"
 
+#include <cstdio>
+
 #include <linux/can/error.h>
 #include <linux/can/raw.h>
 #include <net/if_arp.h>
@@ -133,6 +135,16 @@ void SocketCan::open(const std::string& interface_name, const OpenOptions& optio
 
 bool SocketCan::open(const std::string& interface_name, const OpenOptions& options, std::string& error) {
   return as_error_text<SocketError>(error, [&] { open(interface_name, options); });
+}
+
+int SocketCan::open_or_exit_code(const std::string& interface_name, const OpenOptions& options, const char* program) {
+  try {
+    open(interface_name, options);
+  } catch (const SocketError& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    return e.names_a_bad_interface() ? 2 : 1;
+  }
+  return 0;
 }
 
 bool SocketCan::set_receive_timeout_ms(std::int64_t timeout_ms) {

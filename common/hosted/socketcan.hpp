@@ -64,6 +64,9 @@ class SocketCan {
   void open(const std::string& interface_name, const OpenOptions& options = {});
   // The same for callers that report errors as text: false and the message in `error`.
   bool open(const std::string& interface_name, const OpenOptions& options, std::string& error);
+  // For a program's main: 0 once open; otherwise prints "program: message" on stderr and gives
+  // the exit code, 2 when the interface named is wrong (bad name, missing, not CAN), else 1.
+  int open_or_exit_code(const std::string& interface_name, const OpenOptions& options, const char* program);
   void close();
   bool is_open() const { return fd_ >= 0; }
   int fd() const { return fd_; }

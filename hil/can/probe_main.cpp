@@ -12,12 +12,13 @@
 #include <memory>
 #include <thread>
 
+#include "common/hosted/guarded_main.hpp"
 #include "common/hosted/atomic_file.hpp"
 #include "common/hosted/command_line.hpp"
 #include "common/hosted/socketcan.hpp"
 #include "hil/can/candump_log.hpp"
 
-int main(int argc, char** argv) {
+static int program_main(int argc, char** argv) {
   CLI::App app{"fopid-can-probe: send or record numbered CAN frames through SocketCAN"};
   app.require_subcommand(1);
   std::string iface;
@@ -39,9 +40,9 @@ int main(int argc, char** argv) {
   if (const auto code = fopid::hosted::parse_command_line(app, argc, argv, "fopid-can-probe")) return *code;
   std::string error;
   fopid::hosted::SocketCan sock;
-  if (!sock.open(iface, fopid::hosted::OpenOptions{.filters = {}, .timestamps = true, .blocking_send = true}, error)) {
-    std::fprintf(stderr, "fopid-can-probe: %s\n", error.c_str());
-    return 1;
+  if (const int code =
+          sock.open_or_exit_code(iface, fopid::hosted::OpenOptions{.filters = {}, .timestamps = true, .blocking_send = true}, "fopid-can-probe")) {
+    return code;
   }
   if (send->parsed()) {
     for (unsigned k = 0; k < count; ++k) {
@@ -92,4 +93,8 @@ int main(int argc, char** argv) {
   }
   if (sock.rx_dropped() != 0) std::fprintf(stderr, "fopid-can-probe: kernel dropped %u frames\n", sock.rx_dropped());
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return fopid::hosted::guarded_main("fopid-can-probe", [&] { return program_main(argc, argv); });
 }

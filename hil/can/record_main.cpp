@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "common/hosted/guarded_main.hpp"
 #include "common/hosted/atomic_file.hpp"
 #include "common/hosted/command_line.hpp"
 #include "common/hosted/ready_file.hpp"
@@ -36,7 +37,7 @@ double mono_ms() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int program_main(int argc, char** argv) {
   CLI::App app{"fopid-bus-record: record a CAN bus into a candump -L log, in batches"};
   std::string iface, out_path, ready_path;
   int batch_ms = 20;
@@ -54,9 +55,9 @@ int main(int argc, char** argv) {
 
   std::string error;
   fopid::hosted::SocketCan sock;
-  if (!sock.open(iface, fopid::hosted::OpenOptions{.filters = {}, .timestamps = true, .blocking_send = true}, error)) {
-    std::fprintf(stderr, "fopid-bus-record: %s\n", error.c_str());
-    return 1;
+  if (const int code =
+          sock.open_or_exit_code(iface, fopid::hosted::OpenOptions{.filters = {}, .timestamps = true, .blocking_send = true}, "fopid-bus-record")) {
+    return code;
   }
   fopid::hil::BatchReader reader(sock, iface);
   // 1 KiB is above a classic CAN frame's socket-buffer footprint, so this undercounts capacity.
@@ -137,4 +138,8 @@ int main(int argc, char** argv) {
     return 3;
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return fopid::hosted::guarded_main("fopid-bus-record", [&] { return program_main(argc, argv); });
 }

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "common/hosted/guarded_main.hpp"
 #include "common/hosted/atomic_file.hpp"
 #include "common/hosted/error_text.hpp"
 #include "common/hosted/command_line.hpp"
@@ -16,7 +17,7 @@
 #include "hil/runner/run_report.hpp"
 #include "hil/runner/scenario.hpp"
 
-int main(int argc, char** argv) {
+static int program_main(int argc, char** argv) {
   CLI::App app{"fopid-hil-plant: AVR plant simulator and fault injector on a CAN interface"};
   std::string scenario_path, iface, out_dir;
   double reply_timeout_ms = 2000.0;
@@ -39,9 +40,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   fopid::hosted::SocketCan sock;
-  if (!sock.open(iface, fopid::hosted::OpenOptions{.filters = {}, .timestamps = true, .blocking_send = true}, error)) {
-    std::fprintf(stderr, "fopid-hil-plant: %s\n", error.c_str());
-    return 1;
+  if (const int code =
+          sock.open_or_exit_code(iface, fopid::hosted::OpenOptions{.filters = {}, .timestamps = true, .blocking_send = true}, "fopid-hil-plant")) {
+    return code;
   }
   // A plant that falls behind (a loaded machine, real time in a UML guest) must not lose the
   // controller's frames: 4 MiB holds seconds of this bus.
@@ -67,4 +68,8 @@ int main(int argc, char** argv) {
     if (!v.passed) std::fprintf(stderr, "fopid-hil-plant: %s: FAILED %s: %s\n", s.name.c_str(), v.name.c_str(), v.detail.c_str());
   }
   return j["passed"].get<bool>() ? 0 : 1;
+}
+
+int main(int argc, char** argv) {
+  return fopid::hosted::guarded_main("fopid-hil-plant", [&] { return program_main(argc, argv); });
 }

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "common/hosted/guarded_main.hpp"
 #include "common/hosted/atomic_file.hpp"
 #include "common/hosted/command_line.hpp"
 #include "hil/runner/run_report.hpp"
@@ -24,7 +25,7 @@
 
 namespace fs = std::filesystem;
 
-int main(int argc, char** argv) {
+static int program_main(int argc, char** argv) {
   CLI::App app{"fopid-hil-run: SIL scenarios of the AVR controller over a virtual CAN bus"};
   fopid::hil::BatchOptions opt;
   std::string coeffs_dir;
@@ -67,10 +68,18 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // Everything the guest would refuse is refused here, before a sandbox boots: the scenario's
+  // keys and assertions above, the coefficient file (checksum, validate) and the controller's
+  // arguments by fopid-ctrl itself.
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     if (access(scenarios[i].coeffs_path.c_str(), R_OK) != 0) {
       std::fprintf(stderr, "fopid-hil-run: %s: controller.coeffs '%s' cannot be read\n", paths[i].c_str(),
                    scenarios[i].coeffs_path.c_str());
+      return 2;
+    }
+    std::string error;
+    if (!fopid::hil::check_controller(scenarios[i], opt.ctrl_path, error)) {
+      std::fprintf(stderr, "fopid-hil-run: %s: the controller would refuse to start: %s\n", paths[i].c_str(), error.c_str());
       return 2;
     }
   }
@@ -93,4 +102,8 @@ int main(int argc, char** argv) {
   }
   std::fputs(result.table.c_str(), stdout);
   return result.all_passed ? 0 : 1;
+}
+
+int main(int argc, char** argv) {
+  return fopid::hosted::guarded_main("fopid-hil-run", [&] { return program_main(argc, argv); });
 }

@@ -5,6 +5,8 @@
 #include <fstream>
 
 #include "common/hosted/error_text.hpp"
+#include "common/hosted/input_error.hpp"
+#include "common/hosted/input_file.hpp"
 #include "common/hosted/plant_json.hpp"
 
 namespace fopid::hil {
@@ -112,14 +114,11 @@ bool parse_plant_block(const nlohmann::json& j, const std::string& dir, Scenario
       return false;
     }
     const std::string path = resolve(dir, j["file"].get<std::string>());
-    std::ifstream in(path);
-    if (!in) {
-      error = "plant.file '" + path + "' cannot be read";
-      return false;
-    }
-    nlohmann::json pj = nlohmann::json::parse(in, nullptr, false);
-    if (pj.is_discarded()) {
-      error = "plant.file '" + path + "' is not valid JSON";
+    nlohmann::json pj;
+    try {
+      pj = hosted::parse_json_input(hosted::read_input_file(path, "plant.file", "plant file"), path, "plant.file");
+    } catch (const hosted::InputError& e) {
+      error = std::string("plant.file: ") + e.what();
       return false;
     }
     if (!parse_plant_json(pj, {}, s.plant, error, path)) return false;
@@ -265,14 +264,11 @@ bool parse_scenario(const nlohmann::json& j, const std::string& source_dir, Scen
 }
 
 bool load_scenario(const std::string& path, Scenario& out, std::string& error, const std::string& coeffs_dir) {
-  std::ifstream in(path);
-  if (!in) {
-    error = path + ": cannot be read";
-    return false;
-  }
-  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded()) {
-    error = path + ": not valid JSON";
+  nlohmann::json j;
+  try {
+    j = hosted::parse_json_input(hosted::read_input_file(path, "", "scenario"), path, "");
+  } catch (const hosted::InputError& e) {
+    error = e.what();
     return false;
   }
   const std::string dir = std::filesystem::absolute(path).parent_path().string();

@@ -36,6 +36,39 @@ std::string read_all(const std::string& path) {
 
 }  // namespace
 
+std::string controller_command(const Scenario& s, const std::string& ctrl_path) {
+  std::string ctrl = fmt::format("{} --can \"$iface\" --coeffs {} --mode {}", sh_quote(ctrl_path), sh_quote(s.coeffs_path),
+                                 s.realtime ? "realtime" : "lockstep");
+  bool has_idle = false;
+  for (const auto& a : s.controller_args) {
+    ctrl += ' ';
+    ctrl += sh_quote(a);
+    has_idle = has_idle || a == "--idle-step-ms";
+  }
+  // Idle steps exist for silent plants; a long default keeps a slow guest from inserting one.
+  if (!has_idle && !s.realtime) ctrl += " --idle-step-ms 2000";
+  return ctrl;
+}
+
+bool check_controller(const Scenario& s, const std::string& ctrl_path, std::string& error) {
+  // fopid-ctrl's own parser and loader (checksum, validate, every option's range), on the host:
+  // what the guest would refuse is refused before anything boots.
+  const std::string cmd = "iface=vcan0; " + controller_command(s, ctrl_path) + " --check 2>&1 >/dev/null";
+  std::FILE* p = ::popen(cmd.c_str(), "r");
+  if (p == nullptr) {
+    error = "cannot start " + ctrl_path + " --check";
+    return false;
+  }
+  std::string said;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p) != nullptr) said += buf;
+  const int status = ::pclose(p);
+  if (status != -1 && WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
+  while (!said.empty() && said.back() == '\n') said.pop_back();
+  error = said.empty() ? ctrl_path + " --check failed" : said;
+  return false;
+}
+
 std::string executable_dir() {
   std::error_code ec;
   const fs::path p = fs::read_symlink("/proc/self/exe", ec);
@@ -60,16 +93,7 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
     const std::string d = opt.out_dir + "/" + s.name;
     fs::remove_all(d, ec);
     fs::create_directories(d, ec);
-    std::string ctrl = fmt::format("{} --can \"$iface\" --coeffs {} --mode {}", sh_quote(opt.ctrl_path),
-                                   sh_quote(s.coeffs_path), s.realtime ? "realtime" : "lockstep");
-    bool has_idle = false;
-    for (const auto& a : s.controller_args) {
-      ctrl += ' ';
-      ctrl += sh_quote(a);
-      has_idle = has_idle || a == "--idle-step-ms";
-    }
-    // Idle steps exist for silent plants; a long default keeps a slow guest from inserting one.
-    if (!has_idle && !s.realtime) ctrl += " --idle-step-ms 2000";
+    std::string ctrl = controller_command(s, opt.ctrl_path);
     ctrl += " --quiet --stats \"$d/ctrl_stats.json\" --ready \"$d/ctrl.ready\"";
     std::string dump_start, dump_stop;
     if (opt.bus_log != BatchOptions::BusLog::none) {

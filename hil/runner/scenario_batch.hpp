@@ -41,6 +41,14 @@ struct BatchResult {
 bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::string>& paths, const BatchOptions& opt,
                BatchResult& result, std::string& error);
 
+// The fopid-ctrl command line of scenario `s` as the guest script runs it (the interface is the
+// shell variable $iface).
+std::string controller_command(const Scenario& s, const std::string& ctrl_path);
+
+// Runs that command with --check on the host: false and fopid-ctrl's message when it would
+// refuse the coefficient file or an argument.
+bool check_controller(const Scenario& s, const std::string& ctrl_path, std::string& error);
+
 // The directory of the running executable (where the sibling tools live).
 std::string executable_dir();
 

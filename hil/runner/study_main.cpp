@@ -11,11 +11,12 @@
 
 #include <cstdio>
 
+#include "common/hosted/guarded_main.hpp"
 #include "common/hosted/command_line.hpp"
 #include "hil/runner/robustness_study.hpp"
 #include "hil/runner/scenario.hpp"
 
-int main(int argc, char** argv) {
+static int program_main(int argc, char** argv) {
   CLI::App app{"fopid-hil-study: robustness table and plots from SIL runs"};
   std::string runs, out;
   std::vector<std::string> paths;
@@ -39,4 +40,8 @@ int main(int argc, char** argv) {
   }
   std::fputs(fopid::hil::study_markdown(rows).c_str(), stdout);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return fopid::hosted::guarded_main("fopid-hil-study", [&] { return program_main(argc, argv); });
 }

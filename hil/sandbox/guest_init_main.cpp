@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "common/hosted/guarded_main.hpp"
 #include "hil/sandbox/kernel_module.hpp"
 #include "hil/sandbox/net_link.hpp"
 
@@ -132,7 +133,7 @@ int run_script(const Options& o) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int program_main(int argc, char** argv) {
   Options o;
   CLI::App app{"fopid-guest-init: PID 1 of the fopid-vcan-sandbox guest (UML or QEMU)"};
   app.add_option("--backend", o.backend, "uml or qemu")->check(CLI::IsMember({"uml", "qemu"}));
@@ -160,4 +161,8 @@ int main(int argc, char** argv) {
   stamp(o, "t_script_end");
   write_file(o.sandbox_dir + "/rc", std::to_string(rc) + "\n", false);
   power_off();
+}
+
+int main(int argc, char** argv) {
+  return fopid::hosted::guarded_main("fopid-guest-init", [&] { return program_main(argc, argv); });
 }

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "common/hosted/guarded_main.hpp"
 #include "common/can/bus_load.hpp"
 #include "common/hosted/atomic_file.hpp"
 #include "common/hosted/command_line.hpp"
@@ -54,6 +55,7 @@ struct Options {
   std::string stats;
   std::string ready;
   bool quiet = false;
+  bool check = false;
   fw::AppOptions app;
 };
 
@@ -76,6 +78,8 @@ void add_flags(CLI::App& cli, Options& o) {
   cli.add_option("--ready", o.ready,
                  "create this (empty) file once the socket listens, so a script can start the plant after it");
   cli.add_flag("--quiet", o.quiet, "no summary on stdout, no warnings");
+  cli.add_flag("--check", o.check,
+               "check the arguments and the coefficient file, then exit (0: it would run, 2: it would refuse)");
 }
 
 // Flags that contradict each other, found before any file is read; throws hosted::InputError.
@@ -212,7 +216,7 @@ int run(const Options& o, const hosted::CoeffFile& file, const fw::AppConfig& cf
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int program_main(int argc, char** argv) {
   Options o;
   CLI::App cli{"fopid-ctrl: AVR field-voltage controller over SocketCAN (fopid-avr Linux board)"};
   add_flags(cli, o);
@@ -222,9 +226,14 @@ int main(int argc, char** argv) {
     check_flags(o);
     const hosted::CoeffFile file = hosted::load_coeff_file(o.coeffs);
     const fw::AppConfig cfg = configure(o, file);
+    if (o.check) return 0;
     return file.realization == "float32" ? run<rt::Float32>(o, file, cfg, file.f32) : run<rt::Q31>(o, file, cfg, file.q31);
   } catch (const hosted::InputError& e) {
     std::cerr << "fopid-ctrl: " << e.what() << "\n";
     return 2;
   }
+}
+
+int main(int argc, char** argv) {
+  return fopid::hosted::guarded_main("fopid-ctrl", [&] { return program_main(argc, argv); });
 }

@@ -1,5 +1,5 @@
-// fopid-bus-record's bad input: a usage error exits 2, a socket that cannot be opened exits 1
-// with the reason, and no log file appears in either case.
+// fopid-bus-record's bad input: a usage error or a wrong interface name exits 2, a kernel that
+// cannot give a CAN socket exits 1 with the reason, and no log file appears in any case.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -25,16 +25,27 @@ TEST(BusRecordCli, MissingArgumentsAreAUsageError) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/bus.log"));
 }
 
-TEST(BusRecordCli, UnusableInterfaceIsARuntimeFailureWithItsReason) {
+TEST(BusRecordCli, AMissingInterfaceIsBadInputAndAKernelWithoutCanIsAFailure) {
   const std::string dir = fresh_results_dir("bus_record_noiface");
   const auto r = run_command("'" + kRecord + "' --iface nosuchcan7 --out '" + dir + "/bus.log'", dir);
-  EXPECT_EQ(r.exit_code, 1);
-  // A kernel with CAN names the missing interface; this machine's kernel has no AF_CAN at all.
-  const bool named = r.err.find("'nosuchcan7' does not exist") != std::string::npos ||
-                     r.err.find("this kernel has no CAN") != std::string::npos;
-  EXPECT_TRUE(named) << r.err;
+  // The interface is looked up first; only a kernel without AF_CAN gets past that to the socket.
+  if (r.err.find("'nosuchcan7' does not exist") != std::string::npos) {
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+  } else {
+    EXPECT_NE(r.err.find("this kernel has no CAN"), std::string::npos) << r.err;
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+  }
   EXPECT_FALSE(std::filesystem::exists(dir + "/bus.log"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/bus.log.tmp"));
+}
+
+TEST(BusRecordCli, AnInterfaceNameLongerThanTheKernelAllowsIsBadInput) {
+  const std::string dir = fresh_results_dir("bus_record_longname");
+  const auto r = run_command("'" + kRecord + "' --iface abcdefghijklmnopq --out '" + dir + "/bus.log'", dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("longer than 15 characters"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bus.log"));
 }
 
 }  // namespace

@@ -76,6 +76,20 @@ TEST(FopidCtrlCli, BadCoefficientFilesAreUsageErrors) {
   expect_usage_error(run("--can vcan0 --coeffs " + good_coeffs() + " --mode lockstep --design 3"), "holds 1 design");
 }
 
+// Files that are not what a coefficient file can be: exit 2 with the reason, never an abort
+// (a JSON number beyond double) or a hang (a device that never ends).
+TEST(FopidCtrlCli, UnreadableOrOverflowingCoefficientFilesAreUsageErrors) {
+  std::string text = fixture_json(PidFixture{}).dump();
+  const auto at = text.find("\"ts_s\":");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + 7, "1e999,\"ts_old\":");
+  const std::string path = std::string(FOPID_BINARY_DIR) + "/cli_coeffs_1e999_" + std::to_string(::getpid()) + ".json";
+  std::ofstream(path) << text;
+  expect_usage_error(run("--can vcan0 --coeffs " + path + " --mode lockstep"), "number overflow");
+  expect_usage_error(run("--can vcan0 --coeffs /dev/zero --mode lockstep"), "is a character device");
+  expect_usage_error(run("--can vcan0 --coeffs " + std::string(FOPID_BINARY_DIR) + " --mode lockstep"), "is a directory");
+}
+
 TEST(FopidCtrlCli, InvalidConfigurationNamesTheOption) {
   expect_usage_error(run("--can vcan0 --coeffs " + good_coeffs() + " --mode lockstep --setpoint-rate -1"),
                      "--setpoint-rate");
