@@ -137,7 +137,7 @@ rt::TableStatus validate_as(const CoeffFile& f, const std::vector<rt::Design<R>>
 template <class R, std::size_t... I>
 rt::TableStatus validate_dispatch(const CoeffFile& f, const std::vector<rt::Design<R>>& d, std::index_sequence<I...>) {
   rt::TableStatus st = rt::TableStatus::bad_design_count;
-  ((d.size() == I + 1 ? (st = validate_as<R, I + 1>(f, d), true) : false) || ...);
+  static_cast<void>(((d.size() == I + 1 ? (st = validate_as<R, I + 1>(f, d), true) : false) || ...));
   return st;
 }
 

@@ -90,7 +90,8 @@ bool parse_fault(const nlohmann::json& j, double ts_s, FaultSpec& out, std::stri
   }
   static const char* const kKnown[] = {"type", "from_s", "to_s", "at_s", "frames", "rate", "jump", "dlc",
                                        "value_pu", "delay_frames", "per_period", "seed", "wall_s"};
-  for (const auto& [key, value] : j.items()) {
+  for (const auto& item : j.items()) {
+    const std::string& key = item.key();
     if (std::find_if(std::begin(kKnown), std::end(kKnown), [&](const char* k) { return key == k; }) == std::end(kKnown)) {
       error = where + "." + key + " is not a known fault field";
       return false;

@@ -78,7 +78,8 @@ struct Parser {
   }
   bool keys(const json& j, const std::string& where, std::initializer_list<const char*> allowed) {
     if (!j.is_object()) return fail(where, "must be an object");
-    for (const auto& [k, v] : j.items()) {
+    for (const auto& item : j.items()) {
+      const std::string& k = item.key();
       if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; })) {
         return fail(where + "." + k, "unknown key");
       }

@@ -1,6 +1,9 @@
 # Fuzz targets (libFuzzer entry point LLVMFuzzerTestOneInput):
 #   fuzz_can_decoder  the CAN frame decoder (E2E receiver, typed decoders)
 #   fuzz_app_rx       the application's receive path and state machine with the runtime controller
+#   fuzz_coeff_json   the coefficient-file reader (common/hosted/coeff_file)
+#   fuzz_plant_json   the plant-file reader (common/hosted/plant_json)
+#   fuzz_scenario_json the SIL scenario reader (hil/runner/scenario)
 # The normal (gcc) build links each target with standalone_driver.cpp, a deterministic
 # replay-and-random-input driver, and runs a short smoke under CTest label "fuzz".
 # When clang++ and its libFuzzer runtime are installed, the same sources are also built with
@@ -11,6 +14,30 @@ foreach(target fuzz_can_decoder fuzz_app_rx)
   target_include_directories(${target}_replay PRIVATE "${FOPID_SOURCE_ROOT}")
   fopid_warnings(${target}_replay)
 endforeach()
+# The file readers: seeded with the project's own scenario, plant and coefficient files.
+add_executable(fuzz_coeff_json_replay fuzz_coeff_json.cpp standalone_driver.cpp)
+target_link_libraries(fuzz_coeff_json_replay PRIVATE fopid_hosted)
+add_executable(fuzz_plant_json_replay fuzz_plant_json.cpp standalone_driver.cpp)
+target_link_libraries(fuzz_plant_json_replay PRIVATE fopid_hosted)
+add_executable(fuzz_scenario_json_replay fuzz_scenario_json.cpp standalone_driver.cpp)
+target_link_libraries(fuzz_scenario_json_replay PRIVATE fopid_hil_runner)
+foreach(target fuzz_coeff_json fuzz_plant_json fuzz_scenario_json)
+  target_include_directories(${target}_replay PRIVATE "${FOPID_SOURCE_ROOT}")
+  fopid_warnings(${target}_replay)
+endforeach()
+set(_fuzz_seeds "${CMAKE_BINARY_DIR}/test-results/fuzz-seeds")
+add_test(NAME fuzz_seed_coeffs COMMAND fopid_test_emit_coeffs "${_fuzz_seeds}/coeffs")
+set_tests_properties(fuzz_seed_coeffs PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_seeds)
+file(GLOB _scenario_seeds "${FOPID_SOURCE_ROOT}/hil/scenarios/*.json")
+list(FILTER _scenario_seeds EXCLUDE REGEX "plant_[^/]*\\.json$")
+file(GLOB _plant_seeds "${FOPID_SOURCE_ROOT}/hil/scenarios/plant_*.json")
+add_test(NAME fuzz_coeff_json_smoke COMMAND fuzz_coeff_json_replay --runs 100000 --seed 1
+         "${_fuzz_seeds}/coeffs/b1.json" "${_fuzz_seeds}/coeffs/d1.json")
+add_test(NAME fuzz_plant_json_smoke COMMAND fuzz_plant_json_replay --runs 100000 --seed 1 ${_plant_seeds})
+add_test(NAME fuzz_scenario_json_smoke COMMAND fuzz_scenario_json_replay --runs 30000 --seed 1 ${_scenario_seeds})
+set_tests_properties(fuzz_coeff_json_smoke PROPERTIES FIXTURES_REQUIRED fuzz_seeds)
+set_tests_properties(fuzz_coeff_json_smoke fuzz_plant_json_smoke fuzz_scenario_json_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
+
 add_test(NAME fuzz_can_decoder_smoke COMMAND fuzz_can_decoder_replay --runs 200000 --seed 1)
 add_test(NAME fuzz_app_rx_smoke COMMAND fuzz_app_rx_replay --runs 100000 --seed 1)
 set_tests_properties(fuzz_can_decoder_smoke fuzz_app_rx_smoke PROPERTIES LABELS fuzz TIMEOUT 120)
@@ -35,6 +62,48 @@ if(FOPID_FUZZ_CLANG AND FOPID_CLANGXX AND _fuzzer_rt)
     list(APPEND _bins "${_bin}")
     add_test(NAME ${target}_libfuzzer_smoke COMMAND "${_bin}" -runs=20000 -seed=1 -max_len=512)
     set_tests_properties(${target}_libfuzzer_smoke PROPERTIES LABELS fuzz TIMEOUT 120)
+  endforeach()
+  # The file readers, compiled from their sources with clang (the libraries are gcc builds).
+  set(_hosted "${FOPID_SOURCE_ROOT}/common/hosted")
+  set(_coeff_src "${_hosted}/coeff_file.cpp" "${_hosted}/input_file.cpp")
+  set(_plant_src "${_hosted}/plant_json.cpp" "${_hosted}/input_file.cpp")
+  file(GLOB _scenario_src "${_hosted}/*.cpp" "${FOPID_SOURCE_ROOT}/hil/plant/*.cpp" "${FOPID_SOURCE_ROOT}/hil/faults/*.cpp")
+  list(APPEND _scenario_src "${FOPID_SOURCE_ROOT}/hil/runner/scenario.cpp" "${FOPID_SOURCE_ROOT}/hil/runner/assertions.cpp"
+       "${FOPID_SOURCE_ROOT}/hil/runner/controller_spec.cpp")
+  set(_coeff_seed_args "${_fuzz_seeds}/coeffs")
+  foreach(spec "fuzz_coeff_json:_coeff_src:coeffs" "fuzz_plant_json:_plant_src:plants" "fuzz_scenario_json:_scenario_src:scenarios")
+    string(REPLACE ":" ";" spec "${spec}")
+    list(GET spec 0 target)
+    list(GET spec 1 srcvar)
+    list(GET spec 2 corpus)
+    set(_bin "${CMAKE_BINARY_DIR}/bin/${target}_libfuzzer")
+    add_custom_command(
+      OUTPUT "${_bin}"
+      COMMAND "${FOPID_CLANGXX}" -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
+              -fno-sanitize-recover=all -fno-omit-frame-pointer -I "${FOPID_SOURCE_ROOT}" -I /usr/include/eigen3
+              "${CMAKE_CURRENT_SOURCE_DIR}/${target}.cpp" ${${srcvar}} -lfmt -o "${_bin}"
+      DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${target}.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_check.hpp" ${${srcvar}}
+      COMMENT "libFuzzer target ${target} (clang, ASan + UBSan)"
+      VERBATIM)
+    list(APPEND _bins "${_bin}")
+  endforeach()
+  # Seed corpora: the project's files, copied so that libFuzzer may add what it finds.
+  set(_corpora "${CMAKE_BINARY_DIR}/test-results/fuzz-corpus")
+  add_test(NAME fuzz_corpora COMMAND "${CMAKE_COMMAND}" -E make_directory "${_corpora}/coeffs" "${_corpora}/plants" "${_corpora}/scenarios")
+  add_test(NAME fuzz_corpora_fill COMMAND "${CMAKE_COMMAND}" -E copy ${_scenario_seeds} "${_corpora}/scenarios/")
+  add_test(NAME fuzz_corpora_fill_plants COMMAND "${CMAKE_COMMAND}" -E copy ${_plant_seeds} "${_corpora}/plants/")
+  add_test(NAME fuzz_corpora_fill_coeffs COMMAND "${CMAKE_COMMAND}" -E copy "${_fuzz_seeds}/coeffs/b1.json" "${_fuzz_seeds}/coeffs/d1.json" "${_corpora}/coeffs/")
+  set_tests_properties(fuzz_corpora PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_corpora)
+  set_tests_properties(fuzz_corpora_fill fuzz_corpora_fill_plants fuzz_corpora_fill_coeffs PROPERTIES LABELS fuzz
+                       FIXTURES_SETUP fuzz_corpora FIXTURES_REQUIRED "fuzz_seeds")
+  set_tests_properties(fuzz_corpora_fill fuzz_corpora_fill_plants fuzz_corpora_fill_coeffs PROPERTIES DEPENDS fuzz_corpora)
+  foreach(pair "fuzz_coeff_json:coeffs" "fuzz_plant_json:plants" "fuzz_scenario_json:scenarios")
+    string(REPLACE ":" ";" pair "${pair}")
+    list(GET pair 0 target)
+    list(GET pair 1 corpus)
+    add_test(NAME ${target}_libfuzzer_smoke
+             COMMAND "${CMAKE_BINARY_DIR}/bin/${target}_libfuzzer" -runs=20000 -seed=1 -max_len=8192 "${_corpora}/${corpus}")
+    set_tests_properties(${target}_libfuzzer_smoke PROPERTIES LABELS fuzz TIMEOUT 300 FIXTURES_REQUIRED fuzz_corpora)
   endforeach()
   add_custom_target(fuzz_libfuzzer ALL DEPENDS ${_bins})
 endif()
