@@ -58,13 +58,16 @@ uml_modules=${FOPID_UML_MODULES:-/usr/lib/uml/modules}
 uml_mem=${FOPID_UML_MEM:-256M}
 uml_xsave_limit=${FOPID_UML_XSAVE_LIMIT:-2696}
 here=$(cd "$(dirname "$0")" && pwd)
-guest_init=${FOPID_GUEST_INIT:-$here/fopid-guest-init}
-xsave_probe=$here/fopid-xsave-probe
+# The sandbox's own helpers: beside it in a build tree, in PREFIX/libexec/fopid-avr when installed.
+helpers=$here
+[ -e "$here/fopid-guest-initramfs.cpio" ] || [ ! -d "$here/../libexec/fopid-avr" ] || helpers=$(cd "$here/../libexec/fopid-avr" && pwd)
+guest_init=${FOPID_GUEST_INIT:-$helpers/fopid-guest-init}
+xsave_probe=$helpers/fopid-xsave-probe
 qemu=${FOPID_QEMU:-qemu-system-x86_64}
 qemu_mem=${FOPID_QEMU_MEM:-256M}
 qemu_accel=${FOPID_QEMU_ACCEL:-auto}
 qemu_append=${FOPID_QEMU_APPEND:-}
-guest_initramfs=$here/fopid-guest-initramfs.cpio
+guest_initramfs=$helpers/fopid-guest-initramfs.cpio
 script=""
 
 while [ $# -gt 0 ]; do
@@ -256,8 +259,8 @@ qemu_unavailable() {  # sets why (empty: usable) and qemu_kernel_dir
   why=""
   command -v "$qemu" >/dev/null 2>&1 || { why="'$qemu' not found (install Debian package qemu-system-x86)"; return; }
   local out
-  if ! out=$("$here/fopid-guest-kernel" dir 2>&1); then
-    why="the guest kernel is not prepared: $(printf '%s' "$out" | tail -n 1) (run '$here/fopid-guest-kernel install')"; return
+  if ! out=$("$helpers/fopid-guest-kernel" dir 2>&1); then
+    why="the guest kernel is not prepared: $(printf '%s' "$out" | tail -n 1) (run '$helpers/fopid-guest-kernel install')"; return
   fi
   qemu_kernel_dir=$(printf '%s\n' "$out" | head -n 1)
   [ -f "$guest_initramfs" ] || { why="'$guest_initramfs' not found (build the fopid-guest-initramfs target)"; return; }
