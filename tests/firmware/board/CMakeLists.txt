@@ -25,6 +25,24 @@ add_custom_command(OUTPUT ${_pil_headers}
   COMMENT "Emitting the firmware and PIL coefficient tables (B1, N = 2 and 5, float32 and Q31)")
 add_custom_target(fopid-pil-designs-headers ALL DEPENDS ${_pil_headers})
 
+# The committed default design of the STM32 presets is exactly what fopid-tune emit writes now.
+add_test(NAME default_design_is_what_emit_writes
+  COMMAND sh -c "rm -rf \"$1\" && \"$2\" \"$3\" \"$1\" && diff -r -x regenerate.sh \"$1\" \"$4\""
+          sh "${CMAKE_BINARY_DIR}/test-results/default-design" "${FOPID_SOURCE_ROOT}/firmware/board/default-design/regenerate.sh"
+          "$<TARGET_FILE:fopid-tune>" "${FOPID_SOURCE_ROOT}/firmware/board/default-design")
+set_tests_properties(default_design_is_what_emit_writes PROPERTIES LABELS cli)
+
+# The STM32 presets alone (no design given) give flashable images of the default design. RUN_SERIAL:
+# two firmware builds at once would slow the rest of the suite.
+foreach(board stm32f407 stm32f103)
+  add_test(NAME preset_${board}_builds_an_image
+    COMMAND sh -c "rm -rf \"$2\" && cmake --preset fw-$1 -B \"$2\" >/dev/null && cmake --build \"$2\" -j2 >/dev/null && ls \"$2\"/images/$1.elf \"$2\"/images/$1.bin \"$2\"/images/$1.hex"
+            sh ${board} "${CMAKE_BINARY_DIR}/test-results/preset-${board}")
+  set_tests_properties(preset_${board}_builds_an_image PROPERTIES LABELS cli WORKING_DIRECTORY "${FOPID_SOURCE_ROOT}"
+                       TIMEOUT 900 RUN_SERIAL TRUE)
+endforeach()
+
+
 if(NOT FOPID_FIRMWARE_IMAGES)
   return()
 endif()
@@ -127,3 +145,4 @@ if(TARGET fopid-hil-run AND TARGET fopid-ctrl AND TARGET fopid-hil-plant)
       DISCOVERY_TIMEOUT 60)
   endforeach()
 endif()
+
