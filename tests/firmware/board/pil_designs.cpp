@@ -9,6 +9,7 @@
 //   fopid-pil-designs <output dir>   writes pil_b1_n{2,5}_{f32,q31}.h and the same tables as
 //   .json (the coefficient files fopid-ctrl loads: the SIL golden runs of the PIL replay test)
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -52,8 +53,14 @@ void write_atomic(const std::filesystem::path& path, const std::string& text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: fopid-pil-designs <output dir>\n");
+  const char* const usage = "usage: fopid-pil-designs OUTPUT_DIR  (writes the PIL and firmware tables of B1 there)\n";
+  if (argc == 2 && (std::strcmp(argv[1], "-h") == 0 || std::strcmp(argv[1], "--help") == 0)) {
+    std::fputs(usage, stdout);
+    return 0;
+  }
+  // An option is never a folder name: "--help" must not become a directory.
+  if (argc != 2 || argv[1][0] == '-') {
+    std::fputs(usage, stderr);
     return 2;
   }
   try {
