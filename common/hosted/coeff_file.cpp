@@ -35,12 +35,19 @@ struct Ctx {
     if (!j.is_number()) fail(where, "not a number");
     const double v = j.get<double>();
     if (!std::isfinite(v)) fail(where, "not finite");
+    // Narrowing beyond float's range would give inf: the file cannot have meant that.
+    if (std::fabs(v) > static_cast<double>(std::numeric_limits<float>::max())) fail(where, "beyond float32's range");
     return static_cast<float>(v);
   }
   std::int64_t integer(const json& j, const std::string& where, std::int64_t lo, std::int64_t hi) const {
     if (!j.is_number_integer()) fail(where, "not an integer");
+    // nlohmann keeps integers above INT64_MAX unsigned; read as int64 they would wrap into range.
+    const std::string range = "out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    if (j.is_number_unsigned() && j.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
+      fail(where, range);
+    }
     const auto v = j.get<std::int64_t>();
-    if (v < lo || v > hi) fail(where, "out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (v < lo || v > hi) fail(where, range);
     return v;
   }
   std::string text(const json& j, const std::string& where) const {

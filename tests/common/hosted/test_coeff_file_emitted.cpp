@@ -107,4 +107,35 @@ TEST(CoeffFileEmitted, Q31LoadsTheEmittersTableAndRunsIdentically) {
   }
 }
 
+// A JSON integer beyond int64 (nlohmann keeps it unsigned) must not wrap into range: 2^64 - 6
+// once loaded as the exponent -6.
+TEST(CoeffFileEmitted, AnIntegerBeyondInt64IsOutOfRangeNotWrapped) {
+  const auto q = quantized(rz::Realization::q31);
+  auto doc = nlohmann::json::parse(emitted(rz::Realization::q31, q));
+  auto& gain = doc["designs"][0]["branches"][0]["stored_gain"];
+  ASSERT_TRUE(gain.contains("exp")) << gain.dump();
+  gain["exp"] = std::uint64_t{18446744073709551610u};
+  try {
+    parse_coeff_json(doc.dump(), "itest.json");
+    FAIL() << "accepted an exponent of 2^64 - 6";
+  } catch (const CoeffError& e) {
+    EXPECT_NE(std::string(e.what()).find("exp: out of range [-128, 127]"), std::string::npos) << e.what();
+  }
+}
+
+// A float32 file's coefficient beyond float's range must not become inf.
+TEST(CoeffFileEmitted, ANumberBeyondFloat32IsOutOfRange) {
+  const auto q = quantized(rz::Realization::float32);
+  auto doc = nlohmann::json::parse(emitted(rz::Realization::float32, q));
+  auto& branch = doc["designs"][0]["branches"][0];
+  ASSERT_TRUE(branch.contains("stored_gain")) << branch.dump();
+  branch["stored_gain"] = 1e39;
+  try {
+    parse_coeff_json(doc.dump(), "itest.json");
+    FAIL() << "accepted a gain of 1e39 in float32";
+  } catch (const CoeffError& e) {
+    EXPECT_NE(std::string(e.what()).find("stored_gain: beyond float32"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
