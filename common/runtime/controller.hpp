@@ -53,9 +53,52 @@ namespace fopid::runtime {
 template <class R>
 class Controller;
 
+// What a controller of either numeric reports besides its command: the last command, whether it
+// sat at a limit, and the fault latch (a non-finite input or an overflow), with a count of faults.
+template <typename S>
+class CommandState {
+ public:
+  bool faulted() const { return faulted_; }
+  std::uint32_t fault_count() const { return fault_count_; }
+  void clear_fault() { faulted_ = false; }
+  bool saturated() const { return saturated_; }
+  S last_command() const { return last_u_; }
+
+ protected:
+  // A step's command u, already clamped to [lo, hi]: kept as the last command.
+  S record(S u, S lo, S hi) {
+    saturated_ = u >= hi || u <= lo;
+    last_u_ = u;
+    return u;
+  }
+  // Back to rest: command 0, not saturated, fault cleared (the count stays).
+  void clear_command() {
+    last_u_ = S{0};
+    saturated_ = false;
+    faulted_ = false;
+  }
+  void raise_fault() {
+    faulted_ = true;
+    ++fault_count_;
+  }
+
+  S last_u_{0};
+
+ private:
+  bool saturated_{false};
+  bool faulted_{false};
+  std::uint32_t fault_count_{0};
+};
+
 // ---- float32 / float64 --------------------------------------------------------------------------
 template <typename T, std::uint32_t Id>
-class Controller<FloatRealization<T, Id>> {
+class Controller<FloatRealization<T, Id>> : public CommandState<T> {
+  using State = CommandState<T>;
+  using State::clear_command;
+  using State::last_u_;
+  using State::raise_fault;
+  using State::record;
+
  public:
   using Realization = FloatRealization<T, Id>;
   using Signal = T;
@@ -76,9 +119,7 @@ class Controller<FloatRealization<T, Id>> {
     integ_ = Acc{};
     integ_prev_in_ = T{0};
     bias_ = T{0};
-    last_u_ = T{0};
-    saturated_ = false;
-    faulted_ = false;
+    clear_command();
   }
 
   // Bumpless start: filters at steady state for a constant error0, integrator (or, without an
@@ -188,17 +229,8 @@ class Controller<FloatRealization<T, Id>> {
       raise_fault();
       return last_u_;
     }
-    const T u = clamp(unsat, d_->out_min, d_->out_max);
-    saturated_ = u >= d_->out_max || u <= d_->out_min;
-    last_u_ = u;
-    return u;
+    return record(clamp(unsat, d_->out_min, d_->out_max), d_->out_min, d_->out_max);
   }
-
-  bool faulted() const { return faulted_; }
-  std::uint32_t fault_count() const { return fault_count_; }
-  void clear_fault() { faulted_ = false; }
-  bool saturated() const { return saturated_; }
-  T last_command() const { return last_u_; }
 
  private:
   struct Acc {
@@ -212,10 +244,6 @@ class Controller<FloatRealization<T, Id>> {
     const T t = a.hi + y;
     a.lo = y - (t - a.hi);
     a.hi = t;
-  }
-  void raise_fault() {
-    faulted_ = true;
-    ++fault_count_;
   }
   // Copies each section's coefficients next to its state (one block load per section on the
   // target) and decides which sections are compensated.
@@ -248,10 +276,6 @@ class Controller<FloatRealization<T, Id>> {
   Acc integ_{};
   T integ_prev_in_{0};
   T bias_{0};
-  T last_u_{0};
-  bool saturated_{false};
-  bool faulted_{false};
-  std::uint32_t fault_count_{0};
 };
 
 // ---- Q31 ----------------------------------------------------------------------------------------
@@ -269,7 +293,7 @@ class Controller<FloatRealization<T, Id>> {
 // with xh = floor(x / 2^16), xl = x - xh 2^16, in Q31 of the command, int64, unsaturated. The
 // integral branch's output is rounded to Q31, xi = shr_round(x, 16), and feeds the integrator.
 template <>
-class Controller<Q31> {
+class Controller<Q31> : public CommandState<std::int32_t> {
  public:
   using Realization = Q31;
   using Signal = std::int32_t;
@@ -286,9 +310,7 @@ class Controller<Q31> {
     integ_ = 0;
     integ_prev_in_ = 0;
     bias_ = 0;
-    last_u_ = 0;
-    saturated_ = false;
-    faulted_ = false;
+    clear_command();
   }
 
   void start(std::int32_t command0, std::int32_t error0) {
@@ -375,17 +397,8 @@ class Controller<Q31> {
       integ_prev_in_ = integ_in;
     }
     const std::int64_t unsat = sum_other + q31::shr_round_bounded(integ_, 31);
-    const std::int32_t u = static_cast<std::int32_t>(q31::clamp64(unsat, d_->out_min, d_->out_max));
-    saturated_ = u >= d_->out_max || u <= d_->out_min;
-    last_u_ = u;
-    return u;
+    return record(static_cast<std::int32_t>(q31::clamp64(unsat, d_->out_min, d_->out_max)), d_->out_min, d_->out_max);
   }
-
-  bool faulted() const { return faulted_; }
-  std::uint32_t fault_count() const { return fault_count_; }
-  void clear_fault() { faulted_ = false; }
-  bool saturated() const { return saturated_; }
-  std::int32_t last_command() const { return last_u_; }
 
  private:
   static constexpr int kGuardBits = 16;
@@ -459,10 +472,6 @@ class Controller<Q31> {
   std::int64_t integ_{0};
   std::int32_t integ_prev_in_{0};
   std::int32_t bias_{0};
-  std::int32_t last_u_{0};
-  bool saturated_{false};
-  bool faulted_{false};
-  std::uint32_t fault_count_{0};
 };
 
 }  // namespace fopid::runtime

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/hosted/atomic_file.hpp"
+#include "common/hosted/quoting.hpp"
 #include "hil/runner/run_report.hpp"
 #include "hil/runner/step_plot.hpp"
 
@@ -17,15 +18,6 @@ namespace fs = std::filesystem;
 namespace fopid::hil {
 
 namespace {
-
-std::string sh_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') out += "'\\''";
-    else out += c;
-  }
-  return out + "'";
-}
 
 std::string read_all(const std::string& path) {
   std::ifstream in(path);
@@ -56,12 +48,12 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
     const std::string d = opt.out_dir + "/" + s.name;
     fs::remove_all(d, ec);
     fs::create_directories(d, ec);
-    std::string ctrl = fmt::format("{} --can \"$iface\" --coeffs {} --mode {}", sh_quote(opt.ctrl_path),
-                                   sh_quote(s.coeffs_path), s.realtime ? "realtime" : "lockstep");
+    std::string ctrl = fmt::format("{} --can \"$iface\" --coeffs {} --mode {}", hosted::shell_quoted(opt.ctrl_path),
+                                   hosted::shell_quoted(s.coeffs_path), s.realtime ? "realtime" : "lockstep");
     bool has_idle = false;
     for (const auto& a : s.controller_args) {
       ctrl += ' ';
-      ctrl += sh_quote(a);
+      ctrl += hosted::shell_quoted(a);
       has_idle = has_idle || a == "--idle-step-ms";
     }
     // Idle steps exist for silent plants; a long default keeps a slow guest from inserting one.
@@ -71,7 +63,7 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
     if (opt.bus_log != BatchOptions::BusLog::none) {
       dump_start = opt.bus_log == BatchOptions::BusLog::candump
                        ? std::string("candump -L \"$iface\" > \"$d/bus.log\" 2>\"$d/bus_log.err\" &\n")
-                       : sh_quote(opt.recorder_path) + " --iface \"$iface\" --out \"$d/bus.log\" --ready \"$d/bus_log.ready\" 2>\"$d/bus_log.err\" &\n";
+                       : hosted::shell_quoted(opt.recorder_path) + " --iface \"$iface\" --out \"$d/bus.log\" --ready \"$d/bus_log.ready\" 2>\"$d/bus_log.err\" &\n";
       dump_start += "dump=$!\n";
       if (opt.bus_log == BatchOptions::BusLog::batched) {
         // The controller's INIT-step frames go out as soon as it starts: the recorder must be
@@ -91,16 +83,16 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
         "echo $? > \"$d/plant.rc\"\n"
         "kill -INT $ctrl 2>/dev/null; wait $ctrl; echo $? > \"$d/ctrl.rc\"\n"
         "{dump_stop}",
-        fmt::arg("d", sh_quote(d)), fmt::arg("dump_start", dump_start), fmt::arg("dump_stop", dump_stop), fmt::arg("ctrl", ctrl), fmt::arg("plant", sh_quote(opt.plant_path)),
-        fmt::arg("scen", sh_quote(fs::absolute(paths[i]).string())));
+        fmt::arg("d", hosted::shell_quoted(d)), fmt::arg("dump_start", dump_start), fmt::arg("dump_stop", dump_stop), fmt::arg("ctrl", ctrl), fmt::arg("plant", hosted::shell_quoted(opt.plant_path)),
+        fmt::arg("scen", hosted::shell_quoted(fs::absolute(paths[i]).string())));
   }
   const std::string script_path = opt.out_dir + "/guest.sh";
   if (!hosted::write_file_atomically(script_path, script, error)) return false;
   // No --mode unless one was asked for: the sandbox then follows FOPID_SANDBOX_MODE, else auto.
   const std::string mode = opt.sandbox_mode.empty() ? std::string() : " --mode " + opt.sandbox_mode;
-  const std::string cmd = sh_quote(opt.sandbox_path) + mode + " --timeout " +
-                          std::to_string(opt.timeout_s) + " --results " + sh_quote(opt.out_dir) + " " +
-                          sh_quote(script_path) + " >&2";
+  const std::string cmd = hosted::shell_quoted(opt.sandbox_path) + mode + " --timeout " +
+                          std::to_string(opt.timeout_s) + " --results " + hosted::shell_quoted(opt.out_dir) + " " +
+                          hosted::shell_quoted(script_path) + " >&2";
   const int status = std::system(cmd.c_str());
   result.sandbox_rc = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : 99;
   if (result.sandbox_rc >= 90) {

@@ -6,23 +6,15 @@
 
 #include "common/hosted/atomic_file.hpp"
 #include "common/hosted/error_text.hpp"
+#include "common/hosted/quoting.hpp"
 #include "hil/runner/run_report.hpp"
 
 namespace fopid::hil {
 
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') out += "''";
-    else out += c;
-  }
-  return out + "'";
-}
-
 bool run_gnuplot(const std::string& script_path, const std::string& png, std::string& error) {
-  const std::string cmd = "gnuplot " + quoted(script_path) + " 2>" + quoted(script_path + ".err");
+  const std::string cmd = "gnuplot " + hosted::shell_quoted(script_path) + " 2>" + hosted::shell_quoted(script_path + ".err");
   if (std::system(cmd.c_str()) != 0) {
     error = "gnuplot failed on " + script_path + " (see " + script_path + ".err; is gnuplot-nox installed?)";
     return false;
@@ -54,7 +46,7 @@ bool plot_trace(const std::string& dir, const std::string& title, std::string& e
       "set xlabel 'time (s)'\n"
       "plot {csv} using 1:5 with lines lw 1.2 title 'controller command', '' using 1:6 with lines lw 0.8 title 'applied (after limits)'\n"
       "unset multiplot\n",
-      fmt::arg("png", quoted(png + ".tmp")), fmt::arg("title", quoted(title)), fmt::arg("csv", quoted(csv)));
+      fmt::arg("png", hosted::gnuplot_quoted(png + ".tmp")), fmt::arg("title", hosted::gnuplot_quoted(title)), fmt::arg("csv", hosted::gnuplot_quoted(csv)));
   const std::string path = dir + "/step.gp";
   if (!hosted::write_file_atomically(path, script, error)) return false;
   if (!run_gnuplot(path, png, error)) return false;
@@ -66,9 +58,9 @@ bool plot_overlay(const std::vector<CurveFile>& curves, const std::string& png_p
   std::string plots;
   for (const auto& c : curves) {
     if (!plots.empty()) plots += ", ";
-    plots += fmt::format("{} using 1:3 with lines lw 1.2 title {}", quoted(c.csv), quoted(c.label));
+    plots += fmt::format("{} using 1:3 with lines lw 1.2 title {}", hosted::gnuplot_quoted(c.csv), hosted::gnuplot_quoted(c.label));
   }
-  if (!curves.empty()) plots += fmt::format(", {} using 1:2 with lines dt 2 lc 'black' title 'set-point'", quoted(curves.front().csv));
+  if (!curves.empty()) plots += fmt::format(", {} using 1:2 with lines dt 2 lc 'black' title 'set-point'", hosted::gnuplot_quoted(curves.front().csv));
   const std::string script = fmt::format(
       "set terminal pngcairo size 1000,600 font ',10'\n"
       "set output {png}\n"
@@ -78,7 +70,7 @@ bool plot_overlay(const std::vector<CurveFile>& curves, const std::string& png_p
       "set xlabel 'time (s)'\n"
       "set ylabel 'terminal voltage (pu)'\n"
       "plot {plots}\n",
-      fmt::arg("png", quoted(png_path + ".tmp")), fmt::arg("title", quoted(title)), fmt::arg("plots", plots));
+      fmt::arg("png", hosted::gnuplot_quoted(png_path + ".tmp")), fmt::arg("title", hosted::gnuplot_quoted(title)), fmt::arg("plots", plots));
   const std::string path = png_path + ".gp";
   if (!hosted::write_file_atomically(path, script, error)) return false;
   if (!run_gnuplot(path, png_path, error)) return false;

@@ -7,18 +7,11 @@
 
 namespace fopid::cli {
 
-design::ApproxOptions oustaloup_from_args(int order, const std::string& band) {
-  design::ApproxOptions a;
-  a.method = design::Approx::oustaloup;
-  if (order < design::kMinOrder || order > design::kMaxOrder) {
-    throw UsageError(fmt::format("--order {} is outside [{}, {}]", order, design::kMinOrder, design::kMaxOrder));
-  }
-  a.order = order;
+design::ApproxOptions approx_from_args(design::Approx method, int order, const std::string& band, bool split_integer) {
   const auto b = parse_number_list(band, "--band");
-  if (b.size() != 2 || !(b[0] > 0.0) || !(b[1] > b[0])) throw UsageError("--band needs WB,WH with 0 < WB < WH");
-  a.wb_rad_s = b[0];
-  a.wh_rad_s = b[1];
-  return a;
+  if (b.size() != 2) throw UsageError(fmt::format("--band needs WB,WH, got {} values", b.size()));
+  design::validate_band(order, b[0], b[1]);
+  return {.method = method, .order = order, .wb_rad_s = b[0], .wh_rad_s = b[1], .split_integer = split_integer};
 }
 
 }  // namespace fopid::cli

@@ -14,6 +14,7 @@
 #include "host/cli/approx_args.hpp"
 #include "common/hosted/atomic_file.hpp"
 #include "host/cli/commands.hpp"
+#include "host/cli/output_dir.hpp"
 #include "host/cli/discrete_options.hpp"
 #include "host/cli/gains_arg.hpp"
 #include "host/cli/output_format.hpp"
@@ -185,7 +186,7 @@ void run(const EmitArgs& a) {
   if (a.out.empty()) throw UsageError("--out DIR is required");
   const realize::DiscreteOptions dopt = to_discrete_options(a.discrete);
   design::EvalOptions eo;
-  eo.approx = oustaloup_from_args(a.order, a.band);
+  eo.approx = approx_from_args(design::Approx::oustaloup, a.order, a.band);
   eo.loop = design::loop_from_string(a.loop);
   design::validate(eo.approx);
   const design::AvrPlantParams plant = a.plant_file.empty() ? design::AvrPlantParams{} : design::load_plant(a.plant_file);
@@ -237,10 +238,7 @@ void run(const EmitArgs& a) {
   }
   const std::string header = realize::header_text(opt, items);
   const std::string json = realize::json_document(opt, items).dump(2) + "\n";
-  std::error_code ec;
-  std::filesystem::create_directories(a.out, ec);
-  if (ec) throw UsageError(fmt::format("--out: cannot create '{}': {}", a.out, ec.message()));
-  const std::filesystem::path dir(a.out);
+  const std::filesystem::path dir = make_output_dir(a.out);
   hosted::write_file_atomically(dir / (a.name + ".json"), json);
   hosted::write_file_atomically(dir / (a.name + ".h"), header);
   summary += fmt::format("wrote {} and {}\n", (dir / (a.name + ".h")).string(), (dir / (a.name + ".json")).string());
@@ -250,8 +248,7 @@ void run(const EmitArgs& a) {
 }  // namespace
 
 void register_emit(CLI::App& app) {
-  auto a = std::make_shared<EmitArgs>();
-  CLI::App* cmd = app.add_subcommand("emit", "Discretise, quantise and write a coefficient header for common/runtime");
+  const auto [cmd, a] = add_command<EmitArgs>(app, "emit", "Discretise, quantise and write a coefficient header for common/runtime");
   cmd->add_option("--controller", a->controller, "controller structure")
       ->check(CLI::IsMember({"pid", "fopid"}))
       ->capture_default_str();

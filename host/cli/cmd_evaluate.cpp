@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/hosted/atomic_file.hpp"
+#include "host/cli/approx_args.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/discrete_options.hpp"
 #include "host/cli/gains_arg.hpp"
@@ -193,19 +194,7 @@ void run(const EvaluateArgs& a) {
   const ControllerKind kind = a.controller == "pid" ? ControllerKind::pid : ControllerKind::fopid;
   EvalOptions o;
   const bool discrete = a.approx == "discrete";
-  o.approx.method = discrete ? Approx::oustaloup : approx_from_string(a.approx);
-  if (a.order < kMinOrder || a.order > kMaxOrder) {
-    throw UsageError(fmt::format("--order {} is outside [{}, {}]", a.order, kMinOrder, kMaxOrder));
-  }
-  o.approx.order = a.order;
-  const auto band = parse_number_list(a.band, "--band");
-  if (band.size() != 2) throw UsageError(fmt::format("--band needs WB,WH, got {} values", band.size()));
-  if (!(band[0] > 0.0) || !(band[1] > band[0])) {
-    throw UsageError(fmt::format("--band: need 0 < WB < WH (got {}, {})", band[0], band[1]));
-  }
-  o.approx.wb_rad_s = band[0];
-  o.approx.wh_rad_s = band[1];
-  o.approx.split_integer = !a.no_split;
+  o.approx = approx_from_args(discrete ? Approx::oustaloup : approx_from_string(a.approx), a.order, a.band, !a.no_split);
   o.loop = loop_from_string(a.loop);
   o.step = a.step;
   validate(o.approx);
@@ -235,8 +224,8 @@ void run(const EvaluateArgs& a) {
 }  // namespace
 
 void register_evaluate(CLI::App& app) {
-  auto args = std::make_shared<EvaluateArgs>();
-  CLI::App* cmd = app.add_subcommand(
+  const auto [cmd, args] = add_command<EvaluateArgs>(
+      app,
       "evaluate", "Gain/phase crossovers and margins, Ms, closed-loop stability and step metrics");
   cmd->add_option("--controller", args->controller, "controller structure")
       ->required()

@@ -58,7 +58,7 @@ void run(const SimulateArgs& a) {
   if (a.gains.empty()) throw UsageError("--gains is required");
   const design::FopidGains g = gains_from(parse_number_list(a.gains, "--gains"), kind, "--gains");
   design::EvalOptions eo;
-  eo.approx = oustaloup_from_args(a.order, a.band);
+  eo.approx = approx_from_args(design::Approx::oustaloup, a.order, a.band);
   eo.stability = false;
   realize::DiscreteOptions d = to_discrete_options(a.discrete);
   d.accuracy = false;
@@ -68,7 +68,6 @@ void run(const SimulateArgs& a) {
   const design::AvrPlantParams plant = a.plant_file.empty() ? design::AvrPlantParams{} : design::load_plant(a.plant_file);
 
   realize::DeployedSimOptions so;
-  if (!std::isfinite(a.duration_s) || !(a.duration_s > 0.0)) throw UsageError("--duration must be > 0 s");
   so.duration_s = a.duration_s;
   so.initial_setpoint_pu = a.initial_pu;
   so.steps = parse_steps(a.steps);
@@ -77,7 +76,7 @@ void run(const SimulateArgs& a) {
   so.delay_samples = d.delay_samples;
   so.dbc_quantisation = !a.no_dbc;
   const auto fl = parse_number_list(a.field_limits, "--field-limits");
-  if (fl.size() != 2 || !(fl[0] < fl[1])) throw UsageError("--field-limits needs MIN,MAX with MIN < MAX");
+  if (fl.size() != 2) throw UsageError("--field-limits needs MIN,MAX");
   so.field_min_pu = fl[0];
   so.field_max_pu = fl[1];
   if (a.out.empty()) throw UsageError("--out FILE is required");
@@ -95,8 +94,8 @@ void run(const SimulateArgs& a) {
 }  // namespace
 
 void register_simulate(CLI::App& app) {
-  auto args = std::make_shared<SimulateArgs>();
-  CLI::App* cmd = app.add_subcommand(
+  const auto [cmd, args] = add_command<SimulateArgs>(
+      app,
       "simulate",
       "Time-domain run of the loop as deployed: the common runtime on the quantised coefficients, "
       "the plant discretised exactly (ZOH), the computation delay, the limits and the DBC's "

@@ -11,6 +11,7 @@
 
 #include "common/hosted/atomic_file.hpp"
 #include "host/cli/commands.hpp"
+#include "host/cli/output_dir.hpp"
 #include "host/cli/gnuplot_render.hpp"
 #include "host/cli/output_format.hpp"
 #include "host/cli/tune_options.hpp"
@@ -56,10 +57,7 @@ void run(const StudyArgs& a) {
   if (show) std::fputs("\n", stderr);
 
   namespace fs = std::filesystem;
-  const fs::path dir(a.tune.out);
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw UsageError(fmt::format("--out: cannot create '{}': {}", a.tune.out, ec.message()));
+  const fs::path dir = make_output_dir(a.tune.out);
   hosted::write_file_atomically(dir / "study.csv", tune::study_csv(r));
   const auto j = tune::study_json(base, r);
   hosted::write_file_atomically(dir / "study.json", j.dump(2) + "\n");
@@ -77,8 +75,8 @@ void run(const StudyArgs& a) {
 }  // namespace
 
 void register_study(CLI::App& app) {
-  auto args = std::make_shared<StudyArgs>();
-  CLI::App* cmd = app.add_subcommand(
+  const auto [cmd, args] = add_command<StudyArgs>(
+      app,
       "study",
       "Compare random sources (and crossover fractions) over many seeds: final hypervolume per run "
       "(seeds 1..S), median/IQR per arm, two-sided Mann-Whitney U with tie correction, box plot.");

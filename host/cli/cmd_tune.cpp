@@ -9,6 +9,7 @@
 
 #include "common/hosted/atomic_file.hpp"
 #include "host/cli/commands.hpp"
+#include "host/cli/output_dir.hpp"
 #include "host/cli/gnuplot_render.hpp"
 #include "host/cli/tune_options.hpp"
 #include "host/cli/usage_error.hpp"
@@ -63,10 +64,7 @@ void run(const TuneArgs& a) {
   progress.finish(r);
 
   namespace fs = std::filesystem;
-  const fs::path dir(a.out);
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw UsageError(fmt::format("--out: cannot create '{}': {}", a.out, ec.message()));
+  const fs::path dir = make_output_dir(a.out);
   const std::string csv = tune::pareto_csv(r.front);
   const std::string own = fmt::format("pareto_{}.csv", tune::controller_name(c.controller));
   hosted::write_file_atomically(dir / own, csv);
@@ -82,8 +80,8 @@ void run(const TuneArgs& a) {
 }  // namespace
 
 void register_tune(CLI::App& app) {
-  auto args = std::make_shared<TuneArgs>();
-  CLI::App* cmd = app.add_subcommand(
+  const auto [cmd, args] = add_command<TuneArgs>(
+      app,
       "tune",
       "NSGA-II tuning of the AVR controller: maximise J1 = wgc and J2 = phase margin of G_eff "
       "subject to a stable closed loop, GM > 0 and PM > 0 (constraint-domination, no penalty). "

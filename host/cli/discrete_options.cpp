@@ -39,27 +39,17 @@ void add_discrete_options(CLI::App* cmd, DiscreteArgs& a) {
 
 realize::DiscreteOptions to_discrete_options(const DiscreteArgs& a) {
   realize::DiscreteOptions o;
-  if (!std::isfinite(a.ts_s) || !(a.ts_s > 0.0)) {
-    throw UsageError(fmt::format("--ts must be a positive sample time in seconds, got {}", a.ts_s));
-  }
   o.ts_s = a.ts_s;
-  try {
-    o.realization = realize::parse_realization(a.realization);
-  } catch (const design::InputError& e) {
-    throw UsageError(fmt::format("--realization: {}", e.what()));
-  }
+  o.realization = realize::parse_realization(a.realization);
   o.method = a.method == "matched" ? realize::Method::matched : realize::Method::tustin;
-  if (!(a.prewarp_rad_s >= 0.0)) throw UsageError("--prewarp must be >= 0");
   o.prewarp_rad_s = a.prewarp_rad_s;
-  if (!(a.rolloff_rad_s >= 0.0)) throw UsageError("--rolloff must be >= 0");
   o.rolloff_rad_s = a.rolloff_rad_s;
-  if (a.delay_samples < 0 || a.delay_samples > 100) throw UsageError("--delay must be in [0, 100] samples");
   o.delay_samples = a.delay_samples;
-  if (!(a.error_fs > 0.0) || !(a.command_fs > 0.0)) throw UsageError("--error-fs and --command-fs must be > 0");
   o.scaling = {a.error_fs, a.command_fs};
   const auto lim = parse_number_list(a.limits, "--limits");
-  if (lim.size() != 2 || !(lim[0] < lim[1])) throw UsageError("--limits needs UMIN,UMAX with UMIN < UMAX");
+  if (lim.size() != 2) throw UsageError("--limits needs UMIN,UMAX");
   o.limits = {lim[0], lim[1]};
+  realize::validate(o);
   return o;
 }
 

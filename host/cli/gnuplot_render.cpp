@@ -9,19 +9,9 @@
 #include <stdexcept>
 
 #include "common/hosted/atomic_file.hpp"
+#include "common/hosted/quoting.hpp"
 
 namespace fopid::cli {
-
-namespace {
-
-// Single-quoted for /bin/sh.
-std::string sh_quoted(const std::string& s) {
-  std::string q = "'";
-  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-  return q + "'";
-}
-
-}  // namespace
 
 void render_gnuplot(const std::filesystem::path& dir, const std::string& script_name,
                     const std::string& script, const std::string& image_name) {
@@ -29,9 +19,9 @@ void render_gnuplot(const std::filesystem::path& dir, const std::string& script_
   hosted::write_file_atomically(dir / script_name, script);
   const std::string tmp_image = fmt::format(".{}.tmp.{}", image_name, ::getpid());
   const std::string log = fmt::format(".{}.log.{}", image_name, ::getpid());
-  const std::string cmd = fmt::format("cd {} && gnuplot -e {} {} >/dev/null 2>{}", sh_quoted(dir.string()),
-                                      sh_quoted(fmt::format("outfile='{}'", tmp_image)),
-                                      sh_quoted(script_name), sh_quoted(log));
+  const std::string cmd = fmt::format("cd {} && gnuplot -e {} {} >/dev/null 2>{}", hosted::shell_quoted(dir.string()),
+                                      hosted::shell_quoted(fmt::format("outfile='{}'", tmp_image)),
+                                      hosted::shell_quoted(script_name), hosted::shell_quoted(log));
   const int status = std::system(cmd.c_str());
   std::ifstream in(dir / log);
   std::stringstream msg;

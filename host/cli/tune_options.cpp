@@ -1,11 +1,10 @@
 #include "host/cli/tune_options.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
-#include <filesystem>
 #include <thread>
 
+#include "host/cli/approx_args.hpp"
 #include "host/cli/output_format.hpp"
 #include "host/cli/usage_error.hpp"
 #include "host/design/fractional.hpp"
@@ -29,19 +28,19 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
   cmd.add_option("--controller", a.controller, "controller structure")
       ->check(CLI::IsMember({"fopid", "pid"}))
       ->capture_default_str();
-  if (study) {
-    cmd.add_option("--rng", a.rng, "random sources to compare, comma-separated (henon, logistic, prng)")
-        ->capture_default_str();
-    cmd.add_option("--cr", a.cr, "crossover fractions to sweep, comma-separated, e.g. 0,0.2,0.4,0.6,0.8,1")
-        ->capture_default_str();
-  } else {
-    cmd.add_option("--rng", a.rng,
-                   "random source: henon (paper; a=1.4, b=0.3, y scaled from [-0.3854, 0.3819]), "
-                   "logistic (a=4, x0=0.2027) or prng (mt19937_64)")
-        ->capture_default_str();
-    cmd.add_option("--cr", a.cr,
-                   "gamultiobj crossover fraction Cr (mutation fraction 1 - Cr); default preset 0.2, "
-                   "--preset paper 0.8");
+  // The study sweeps lists of sources and crossover fractions; a tune run takes one of each, and
+  // its --cr default depends on the preset (so none is shown).
+  cmd.add_option("--rng", a.rng,
+                 study ? "random sources to compare, comma-separated (henon, logistic, prng)"
+                       : "random source: henon (paper; a=1.4, b=0.3, y scaled from [-0.3854, 0.3819]), "
+                         "logistic (a=4, x0=0.2027) or prng (mt19937_64)")
+      ->capture_default_str();
+  CLI::Option* cr = cmd.add_option("--cr", a.cr,
+                                   study ? "crossover fractions to sweep, comma-separated, e.g. 0,0.2,0.4,0.6,0.8,1"
+                                         : "gamultiobj crossover fraction Cr (mutation fraction 1 - Cr); default "
+                                           "preset 0.2, --preset paper 0.8");
+  if (study) cr->capture_default_str();
+  if (!study) {
     cmd.add_option("--seed", a.seed,
                    "seed: prng seeds mt19937_64; for henon/logistic 0 is the paper's start and "
                    "S >= 1 a perturbed start on the attractor after 1000 discarded steps")
@@ -160,20 +159,9 @@ tune::TuneConfig config_from_args(const TuneArgs& a, const std::string& rng, dou
     }
   }
   const bool discrete = a.approx == "discrete";
-  c.eval.approx.method = discrete ? design::Approx::oustaloup : design::approx_from_string(a.approx);
   if (discrete) c.discrete = to_discrete_options(a.discrete);
-  if (a.order < design::kMinOrder || a.order > design::kMaxOrder) {
-    throw UsageError(fmt::format("--order {} is outside [{}, {}]", a.order, design::kMinOrder,
-                                 design::kMaxOrder));
-  }
-  c.eval.approx.order = a.order;
-  const auto band = parse_number_list(a.band, "--band");
-  if (band.size() != 2 || !(band[0] > 0.0) || !(band[1] > band[0])) {
-    throw UsageError("--band needs WB,WH with 0 < WB < WH");
-  }
-  c.eval.approx.wb_rad_s = band[0];
-  c.eval.approx.wh_rad_s = band[1];
-  c.eval.approx.split_integer = !a.no_split;
+  c.eval.approx = approx_from_args(discrete ? design::Approx::oustaloup : design::approx_from_string(a.approx),
+                                   a.order, a.band, !a.no_split);
   if (!a.plant_file.empty()) {
     c.plant = design::load_plant(a.plant_file);
     c.plant_file = a.plant_file;
@@ -184,26 +172,8 @@ tune::TuneConfig config_from_args(const TuneArgs& a, const std::string& rng, dou
   if (a.has_min_gm_db) c.constraints.min_gm_db = a.min_gm_db;
   if (a.has_max_wgc) c.constraints.max_wgc_rad_s = a.max_wgc;
   if (a.has_max_noise_gain) c.constraints.max_noise_gain = a.max_noise_gain;
-  if (const auto msg = tune::finalise_config(c); !msg.empty()) throw UsageError(msg);
+  tune::finalise_config(c);
   return c;
-}
-
-void check_output_dir(const std::string& dir) {
-  namespace fs = std::filesystem;
-  if (dir.empty()) throw UsageError("--out: empty directory name");
-  std::error_code ec;
-  const fs::path p(dir);
-  if (fs::exists(p, ec)) {
-    if (!fs::is_directory(p, ec)) throw UsageError(fmt::format("--out: '{}' is not a directory", dir));
-    if (::access(p.c_str(), W_OK | X_OK) != 0) {
-      throw UsageError(fmt::format("--out: directory '{}' is not writable", dir));
-    }
-    return;
-  }
-  const fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
-  if (!fs::is_directory(parent, ec) || ::access(parent.c_str(), W_OK | X_OK) != 0) {
-    throw UsageError(fmt::format("--out: cannot create '{}' (parent missing or not writable)", dir));
-  }
 }
 
 }  // namespace fopid::cli

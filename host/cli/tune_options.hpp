@@ -54,8 +54,4 @@ void apply_tune_preset(const CLI::App& cmd, TuneArgs& args);
 // For the study, rng and cr are taken from the first list items (the caller sweeps the lists).
 tune::TuneConfig config_from_args(const TuneArgs& args, const std::string& rng, double cr);
 
-// Throws UsageError when DIR exists and is not a writable directory, or when it does not exist
-// and its parent is not a writable directory. Touches nothing.
-void check_output_dir(const std::string& dir);
-
 }  // namespace fopid::cli

@@ -105,8 +105,8 @@ EvalReport evaluate(const ControllerModel& c, const AvrPlantParams& plant, const
 
   r.stability_checked = true;
   if (o.stability_method == StabilityMethod::eigenvalues && !c.rational()) {
-    throw InputError("eigenvalue stability test needs a rational controller (not --approx exact "
-                     "with fractional exponents)");
+    throw InputError("approx", "eigenvalue stability test needs a rational controller (not `approx` exact "
+                              "with fractional exponents)");
   }
   const bool use_eigen = c.rational() && (o.stability_method != StabilityMethod::argument_principle ||
                                           o.step);

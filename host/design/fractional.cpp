@@ -36,19 +36,6 @@ inline cd times_j_power(cd x, int n) {
 
 bool finite(double x) { return std::isfinite(x); }
 
-void check_band(int order, double wb_rad_s, double wh_rad_s) {
-  if (order < kMinOrder || order > kMaxOrder) {
-    throw InputError(fmt::format("order N = {} is outside [{}, {}]", order, kMinOrder, kMaxOrder));
-  }
-  if (!finite(wb_rad_s) || !(wb_rad_s > 0.0)) {
-    throw InputError(fmt::format("band lower edge wb = {} rad/s must be finite and > 0", wb_rad_s));
-  }
-  if (!finite(wh_rad_s) || !(wh_rad_s > wb_rad_s)) {
-    throw InputError(
-        fmt::format("band must satisfy wb < wh (got wb = {}, wh = {} rad/s)", wb_rad_s, wh_rad_s));
-  }
-}
-
 }  // namespace
 
 cd RealZpk::at(cd s) const {
@@ -70,7 +57,7 @@ cd RealZpk::response(double w_rad_s) const {
 }
 
 RealZpk oustaloup(double alpha, int order, double wb_rad_s, double wh_rad_s) {
-  check_band(order, wb_rad_s, wh_rad_s);
+  validate_band(order, wb_rad_s, wh_rad_s);
   if (!finite(alpha)) throw InputError("Oustaloup exponent alpha must be finite");
   RealZpk h;
   const double ratio = wh_rad_s / wb_rad_s;
@@ -88,7 +75,7 @@ RealZpk oustaloup(double alpha, int order, double wb_rad_s, double wh_rad_s) {
 
 RealZpk refined_oustaloup(double alpha, int order, double wb_rad_s, double wh_rad_s, double b,
                           double d) {
-  check_band(order, wb_rad_s, wh_rad_s);
+  validate_band(order, wb_rad_s, wh_rad_s);
   if (!finite(alpha) || !(alpha > 0.0) || !(alpha < 1.0)) {
     throw InputError(fmt::format(
         "refined Oustaloup needs 0 < alpha < 1 (got alpha = {}); split the integer part", alpha));
@@ -114,11 +101,25 @@ RealZpk refined_oustaloup(double alpha, int order, double wb_rad_s, double wh_ra
   return h;
 }
 
+void validate_band(int order, double wb_rad_s, double wh_rad_s) {
+  if (order < kMinOrder || order > kMaxOrder) {
+    throw InputError("order", fmt::format("`order` {} is outside [{}, {}] (N: 2N+1 zero/pole pairs)", order, kMinOrder, kMaxOrder));
+  }
+  if (!finite(wb_rad_s) || !(wb_rad_s > 0.0)) {
+    throw InputError("band", fmt::format("`band`: lower edge wb = {} rad/s must be finite and > 0", wb_rad_s));
+  }
+  if (!finite(wh_rad_s) || !(wh_rad_s > wb_rad_s)) {
+    throw InputError(
+        "band", fmt::format("`band` must satisfy wb < wh (got wb = {}, wh = {} rad/s)", wb_rad_s, wh_rad_s));
+  }
+}
+
+
 void validate(const ApproxOptions& o) {
   if (o.method == Approx::exact) return;
-  check_band(o.order, o.wb_rad_s, o.wh_rad_s);
+  validate_band(o.order, o.wb_rad_s, o.wh_rad_s);
   if (o.method == Approx::refined && !o.split_integer) {
-    throw InputError("--no-split is only defined for --approx oustaloup: the refined filter "
+    throw InputError("split_integer", "`!split_integer` is only defined for `approx` oustaloup: the refined filter "
                      "needs an exponent in (0, 1)");
   }
 }

@@ -49,7 +49,11 @@ struct ApproxOptions {
 inline constexpr int kMinOrder = 1;
 inline constexpr int kMaxOrder = 20;
 
-// Throws InputError naming the option (order, band, method/split combination).
+// Throws InputError naming the field (order, band) unless kMinOrder <= order <= kMaxOrder and
+// 0 < wb < wh, all finite: the one check of an approximation's order and band.
+void validate_band(int order, double wb_rad_s, double wh_rad_s);
+
+// Throws InputError naming the field (order, band, split_integer with the refined method).
 void validate(const ApproxOptions& options);
 
 const char* to_string(Approx method);

@@ -69,7 +69,7 @@ nlohmann::json report_to_json(const EvalReport& r, bool with_step) {
   if (with_step && !r.step) {
     j["step_error"] = r.stability_method == "eigenvalues"
                           ? "no step response: the closed loop is unstable"
-                          : "no step response: needs a rational model (--approx oustaloup/refined)";
+                          : "no step response: needs a rational model (an Oustaloup or refined approximation)";
   }
   return j;
 }

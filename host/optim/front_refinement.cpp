@@ -6,23 +6,29 @@
 #include <string>
 #include <vector>
 
+#include "common/hosted/input_error.hpp"
 #include "host/optim/batch_evaluate.hpp"
 
 namespace fopid::optim {
 
-std::string check_options(const FrontRefinementOptions& o) {
-  if (o.rounds > 0 && o.children_per_round < 1) return "refinement needs at least one child per round";
-  if (!(o.sigma_start > 0.0) || !std::isfinite(o.sigma_start)) return "refinement sigma_start must be finite and > 0";
-  if (!(o.ends_share >= 0.0 && o.ends_share <= 1.0)) return "refinement ends_share must be in [0, 1]";
-  if (!(o.sigma_end > 0.0) || !(o.sigma_end <= o.sigma_start)) {
-    return "refinement sigma_end must be in (0, sigma_start]";
+void validate(const FrontRefinementOptions& o) {
+  if (o.rounds > 0 && o.children_per_round < 1) {
+    throw hosted::InputError("refinement.children_per_round", "refinement needs at least one child per round");
   }
-  return {};
+  if (!(o.sigma_start > 0.0) || !std::isfinite(o.sigma_start)) {
+    throw hosted::InputError("refinement.sigma_start", "refinement sigma_start must be finite and > 0");
+  }
+  if (!(o.ends_share >= 0.0 && o.ends_share <= 1.0)) {
+    throw hosted::InputError("refinement.ends_share", "refinement ends_share must be in [0, 1]");
+  }
+  if (!(o.sigma_end > 0.0) || !(o.sigma_end <= o.sigma_start)) {
+    throw hosted::InputError("refinement.sigma_end", "refinement sigma_end must be in (0, sigma_start]");
+  }
 }
 
 std::size_t refine_front(const Problem& problem, ParetoArchive& archive, const FrontRefinementOptions& o,
                          RandomSource& rng, ThreadPool& pool, const RefinementObserver& observer) {
-  if (const auto msg = check_options(o); !msg.empty()) throw std::invalid_argument(msg);
+  validate(o);
   const auto& lo = problem.lower_bounds();
   const auto& hi = problem.upper_bounds();
   const std::size_t dim = problem.dimension();

@@ -31,8 +31,8 @@ struct FrontRefinementOptions {
   double boundary_probability = 0.1;
 };
 
-// Empty when usable, else a message naming the bad option.
-std::string check_options(const FrontRefinementOptions& options);
+// Throws hosted::InputError naming the field (refinement.sigma_start, refinement.ends_share, ...).
+void validate(const FrontRefinementOptions& options);
 
 // Called after every round with the round number (1-based) and the evaluations of that round.
 using RefinementObserver = std::function<void(std::size_t round, std::size_t evaluations)>;

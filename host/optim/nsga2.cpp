@@ -5,51 +5,56 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/hosted/input_error.hpp"
 #include "host/optim/batch_evaluate.hpp"
 #include "host/optim/canonical_operators.hpp"
 #include "host/optim/crowding.hpp"
 #include "host/optim/gamultiobj_operators.hpp"
 #include "host/optim/survival.hpp"
+#include "host/optim/number_text.hpp"
 
 namespace fopid::optim {
 
-std::string check_options(const Nsga2Options& o) {
-  if (o.population < 4) return "population must be >= 4 (got " + std::to_string(o.population) + ")";
-  if (o.generations < 1) return "generations must be >= 1";
+void validate(const Nsga2Options& o) {
+  const auto fail = [](const char* field, const std::string& what) { throw hosted::InputError(field, what); };
+  if (o.population < 4) fail("population", "`population` must be >= 4 (got " + std::to_string(o.population) + ")");
+  if (o.generations < 1) fail("generations", "`generations` must be >= 1");
   const auto& c = o.canonical;
   if (!(c.crossover_probability >= 0.0 && c.crossover_probability <= 1.0)) {
-    return "crossover probability must be in [0, 1]";
+    fail("canonical.crossover_probability", "crossover probability must be in [0, 1]");
   }
-  if (!(c.eta_c >= 0.0) || !std::isfinite(c.eta_c)) return "eta_c must be finite and >= 0";
-  if (!(c.eta_m >= 0.0) || !std::isfinite(c.eta_m)) return "eta_m must be finite and >= 0";
+  if (!(c.eta_c >= 0.0) || !std::isfinite(c.eta_c)) fail("canonical.eta_c", "eta_c must be finite and >= 0");
+  if (!(c.eta_m >= 0.0) || !std::isfinite(c.eta_m)) fail("canonical.eta_m", "eta_m must be finite and >= 0");
   if (c.mutation_probability > 1.0 || std::isnan(c.mutation_probability)) {
-    return "mutation probability must be <= 1";
+    fail("canonical.mutation_probability", "mutation probability must be <= 1");
   }
   const auto& g = o.gamultiobj;
   if (o.operators == OperatorSet::gamultiobj && g.elite_count >= o.population) {
-    return "elite count must be smaller than the population";
+    fail("gamultiobj.elite_count", "`gamultiobj.elite_count` (" + std::to_string(g.elite_count) +
+                                       ") must be smaller than `population` (" + std::to_string(o.population) + ")");
   }
   if (!(g.crossover_fraction >= 0.0 && g.crossover_fraction <= 1.0)) {
-    return "crossover fraction must be in [0, 1]";
+    fail("gamultiobj.crossover_fraction",
+         "`gamultiobj.crossover_fraction` must be in [0, 1] (got " + number_text(g.crossover_fraction) + ")");
   }
   if (!(g.pareto_fraction > 0.0 && g.pareto_fraction <= 1.0)) {
-    return "Pareto fraction must be in (0, 1]";
+    fail("gamultiobj.pareto_fraction",
+         "`gamultiobj.pareto_fraction` must be in (0, 1] (got " + number_text(g.pareto_fraction) + ")");
   }
   if (!(g.mutation_scale >= 0.0) || !std::isfinite(g.mutation_scale)) {
-    return "mutation scale must be finite and >= 0";
+    fail("gamultiobj.mutation_scale", "mutation scale must be finite and >= 0");
   }
   if (!(g.mutation_shrink >= 0.0 && g.mutation_shrink <= 1.0)) {
-    return "mutation shrink must be in [0, 1]";
+    fail("gamultiobj.mutation_shrink", "mutation shrink must be in [0, 1]");
   }
-  return {};
 }
 
 Nsga2Result run_nsga2(const Problem& problem, const Nsga2Options& options, RandomSource& rng,
                       ThreadPool& pool, const GenerationObserver& observer) {
-  if (const auto msg = check_options(options); !msg.empty()) throw std::invalid_argument(msg);
+  validate(options);
   const auto& lo = problem.lower_bounds();
   const auto& hi = problem.upper_bounds();
-  if (const auto msg = check_bounds(lo, hi); !msg.empty()) throw std::invalid_argument(msg);
+  validate_bounds(lo, hi);
   if (lo.size() != problem.dimension()) throw std::invalid_argument("bounds do not match dimension");
 
   const std::size_t n = options.population;

@@ -27,8 +27,10 @@ struct Nsga2Options {
   bool corners = false;
 };
 
-// Empty when the options are usable, else a message naming the bad option.
-std::string check_options(const Nsga2Options& options);
+// Throws hosted::InputError naming the field (population, generations, gamultiobj.elite_count,
+// gamultiobj.crossover_fraction, ...). The one check of these options: run_nsga2 and every
+// configuration that holds them call it.
+void validate(const Nsga2Options& options);
 
 struct GenerationInfo {
   std::size_t generation;   // 0 = the evaluated initial population
@@ -45,7 +47,7 @@ struct Nsga2Result {
   std::size_t evaluations = 0;
 };
 
-// Throws std::invalid_argument when check_options or check_bounds fails.
+// Throws hosted::InputError (an std::invalid_argument) when validate or validate_bounds fails.
 Nsga2Result run_nsga2(const Problem& problem, const Nsga2Options& options, RandomSource& rng,
                       ThreadPool& pool, const GenerationObserver& observer = {});
 

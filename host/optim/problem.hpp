@@ -26,8 +26,10 @@ class Problem {
   virtual double evaluate(std::span<const double> x, std::span<double> objectives_out) const = 0;
 };
 
-// Empty when lower/upper are a valid box (same size, finite, lower <= upper), else a message that
-// names the first offending variable index.
-std::string check_bounds(const std::vector<double>& lower, const std::vector<double>& upper);
+// Throws hosted::InputError with field "bounds" unless lower/upper are a valid box (same size,
+// finite, lower <= upper); the message names the first offending variable by `names` (by its
+// index, "variable 1", where names has none for it).
+void validate_bounds(const std::vector<double>& lower, const std::vector<double>& upper,
+                     const std::vector<std::string>& names = {});
 
 }  // namespace fopid::optim

@@ -8,6 +8,7 @@ add_library(fopid_realize STATIC
   emit.cpp
   from_design.cpp
   evaluate_discrete.cpp
+  discrete_options.cpp
   noise_gain.cpp
   deployed_evaluator.cpp
   deployed_sim.cpp)

@@ -78,16 +78,10 @@ DeployedEvaluator::DeployedEvaluator(const design::AvrPlantParams& plant, const 
                                      const DiscreteOptions& d)
     : plant_(plant), options_(options), discrete_(d) {
   design::validate(plant);
-  if (!std::isfinite(d.ts_s) || !(d.ts_s > 0.0)) {
-    throw design::InputError(fmt::format("--ts must be a positive sample time in seconds, got {}", d.ts_s));
-  }
+  validate(d);
+  validate_band_below_nyquist(options_.approx.wh_rad_s, d.ts_s);
   nyquist_rad_s_ = std::numbers::pi / d.ts_s;
   options_.approx.method = design::Approx::oustaloup;
-  if (options_.approx.wh_rad_s >= nyquist_rad_s_) {
-    throw design::InputError(fmt::format("band edge wh = {} rad/s is at or beyond Nyquist pi/Ts = {} rad/s",
-                                         options_.approx.wh_rad_s, nyquist_rad_s_));
-  }
-  if (d.delay_samples < 0) throw design::InputError("--delay must be >= 0 samples");
   options_.grid.w_max_rad_s = std::min(options_.grid.w_max_rad_s, 0.999 * nyquist_rad_s_);
   if (!(options_.grid.w_min_rad_s > 0.0) || !(options_.grid.w_max_rad_s > options_.grid.w_min_rad_s)) {
     throw design::InputError("analysis grid must satisfy 0 < w_min < min(w_max, pi/Ts)");

@@ -10,6 +10,7 @@
 #include "common/hosted/zoh.hpp"
 #include "common/runtime/controller.hpp"
 #include "host/design/input_error.hpp"
+#include "host/realize/discrete_options.hpp"
 
 namespace fopid::realize {
 namespace {
@@ -86,12 +87,14 @@ std::vector<DeployedSample> simulate_deployed(const QuantizedDesign& q, const de
                                               const DeployedSimOptions& o) {
   design::validate(plant);
   if (!std::isfinite(o.duration_s) || !(o.duration_s > 0.0)) {
-    throw design::InputError("duration_s", fmt::format("duration_s must be > 0 s, got {}", o.duration_s));
+    throw design::InputError("duration_s", fmt::format("`duration_s` must be > 0 s, got {}", o.duration_s));
   }
-  if (o.delay_samples < 0 || o.delay_samples > 100) throw design::InputError("delay_samples", "delay_samples must be in [0, 100]");
-  if (!(o.field_min_pu < o.field_max_pu)) throw design::InputError("field limits need min < max");
+  if (o.delay_samples < 0 || o.delay_samples > kMaxDelaySamples) {
+    throw design::InputError("delay_samples", fmt::format("`delay_samples` must be in [0, {}] samples", kMaxDelaySamples));
+  }
+  if (!(o.field_min_pu < o.field_max_pu)) throw design::InputError("field_limits", "`field_limits` need min < max");
   if (!(q.ts_s > 0.0)) throw design::InputError("the design has no sample time");
-  if (o.duration_s / q.ts_s > 1e8) throw design::InputError("duration_s", "duration_s is more than 1e8 periods");
+  if (o.duration_s / q.ts_s > 1e8) throw design::InputError("duration_s", "`duration_s` is more than 1e8 periods");
   switch (q.realization) {
     case Realization::float32: {
       const runtime::Design<runtime::Float32> d = to_runtime_f32(q);

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "common/hosted/coeff_file.hpp"
+#include "common/hosted/coeff_file_writer.hpp"
 #include "common/runtime/table.hpp"
 #include "host/design/input_error.hpp"
 
@@ -55,15 +56,30 @@ std::string escape_c(const std::string& s) {
   return o;
 }
 
-template <class R, class Conv>
-std::uint32_t checksum_of(const std::vector<EmitItem>& items, Conv conv) {
-  std::vector<rt::Design<R>> ds;
-  for (const auto& it : items) ds.push_back(conv(it.quantized));
+// The table the coefficient file describes; its checksum is the header's.
+template <class R>
+hosted::CoeffTable<R> coeff_table(const EmitOptions& opt, const std::vector<EmitItem>& items,
+                                  rt::Design<R> (*to_runtime)(const QuantizedDesign&)) {
   const auto& q0 = items.front().quantized;
-  return rt::content_checksum<R>(rt::kFormatVersion, R::id, static_cast<float>(q0.ts_s),
-                                 static_cast<float>(q0.scaling.error_full_scale),
-                                 static_cast<float>(q0.scaling.command_full_scale),
-                                 static_cast<std::uint32_t>(ds.size()), ds.data(), ds.size());
+  hosted::CoeffTable<R> t{.name = opt.name, .ts_s = q0.ts_s, .error_full_scale = q0.scaling.error_full_scale,
+                          .command_full_scale = q0.scaling.command_full_scale, .designs = {}};
+  for (const auto& it : items) {
+    const auto& q = it.quantized;
+    t.designs.push_back({.label = it.label, .out_min_pu = q.limits.out_min, .out_max_pu = q.limits.out_max,
+                         .stored = to_runtime(q)});
+  }
+  return t;
+}
+
+// f(coeff_table<R>(...)) for the realisation of the header.
+template <class F>
+auto with_coeff_table(const EmitOptions& opt, const std::vector<EmitItem>& items, F f) {
+  switch (opt.realization) {
+    case Realization::q31: return f(coeff_table<rt::Q31>(opt, items, to_runtime_q31));
+    case Realization::float64: return f(coeff_table<rt::Float64>(opt, items, to_runtime_f64));
+    case Realization::float32: break;
+  }
+  return f(coeff_table<rt::Float32>(opt, items, to_runtime_f32));
 }
 
 std::string gain_literal(const StoredGain& g, Realization r) {
@@ -120,12 +136,7 @@ bool is_valid_identifier(const std::string& name) {
 
 std::uint32_t table_checksum(const EmitOptions& opt, const std::vector<EmitItem>& items) {
   check_items(opt, items);
-  switch (opt.realization) {
-    case Realization::float32: return checksum_of<rt::Float32>(items, to_runtime_f32);
-    case Realization::q31: return checksum_of<rt::Q31>(items, to_runtime_q31);
-    case Realization::float64: return checksum_of<rt::Float64>(items, to_runtime_f64);
-  }
-  return 0;
+  return with_coeff_table(opt, items, [](const auto& t) { return hosted::coeff_checksum(t); });
 }
 
 std::string header_text(const EmitOptions& opt, const std::vector<EmitItem>& items) {
@@ -181,72 +192,34 @@ std::string header_text(const EmitOptions& opt, const std::vector<EmitItem>& ite
 
 nlohmann::json json_document(const EmitOptions& opt, const std::vector<EmitItem>& items) {
   using nlohmann::json;
-  const std::uint32_t sum = table_checksum(opt, items);
-  const auto& q0 = items.front().quantized;
-  json doc;
+  check_items(opt, items);
+  json doc = with_coeff_table(opt, items, [](const auto& t) { return hosted::coeff_json(t); });
   doc["tool"] = "fopid-tune";
   doc["tool_version"] = opt.tool_version;
-  doc["name"] = opt.name;
-  doc["format_version"] = rt::kFormatVersion;
-  doc["ts_s"] = q0.ts_s;
-  doc["realization"] = to_string(opt.realization);
-  doc["full_scale"] = {{"error", q0.scaling.error_full_scale}, {"command", q0.scaling.command_full_scale}};
-  doc["checksum"] = fmt::format("0x{:08x}", sum);
-  doc["checksum_algorithm"] = "FNV-1a 32 over the table's canonical 32-bit word stream (common/runtime/table.hpp)";
   doc["transfer_function"] =
       "C(z) = sum over branches of gain * product of sections num(z^-1)/den(z^-1); coefficients in ascending powers of z^-1";
   doc["warnings"] = opt.warnings;
-  json designs = json::array();
+  // Beside the stored coefficients: what the design was, and what its stored values realise.
   for (std::size_t i = 0; i < items.size(); ++i) {
     const auto& it = items[i];
-    const auto& q = it.quantized;
-    json d;
+    json& d = doc["designs"][i];
     d["index"] = i;
-    d["label"] = it.label;
     d["design"] = it.design;
     d["margins"] = it.margins;
     d["accuracy"] = it.accuracy;
-    d["saturation"] = {{"out_min", q.limits.out_min}, {"out_max", q.limits.out_max}};
-    if (opt.realization == Realization::q31) d["saturation_q31"] = {{"out_min", q.out_min_q}, {"out_max", q.out_max_q}};
-    const DiscreteController eff = effective(q);
-    json branches = json::array();
-    for (std::size_t b = 0; b < q.branches.size(); ++b) {
-      const auto& qb = q.branches[b];
-      json jb;
-      jb["name"] = qb.name;
-      jb["kind"] = hosted::branch_kind_name(qb.kind);
+    const DiscreteController eff = effective(it.quantized);
+    for (std::size_t b = 0; b < it.quantized.branches.size(); ++b) {
+      json& jb = d["branches"][b];
+      jb["name"] = it.quantized.branches[b].name;
       jb["gain"] = eff.branches[b].gain;
-      if (opt.realization == Realization::q31) {
-        jb["stored_gain"] = {{"q", qb.stored_gain.q}, {"exp", qb.stored_gain.exp}};
-      } else {
-        jb["stored_gain"] = qb.stored_gain.value;
-      }
-      json secs = json::array();
-      for (std::size_t s = 0; s < qb.stored.size(); ++s) {
-        const auto& st = qb.stored[s];
+      // The file lists the sections as they are stored, the integrator last, as discretize() does.
+      for (std::size_t s = 0; s < eff.branches[b].sections.size(); ++s) {
         const NumDen nd = num_den(eff.branches[b].sections[s]);
-        json js;
-        js["num"] = nd.num;
-        js["den"] = nd.den;
-        if (st.integrator) {
-          js["type"] = "integrator";
-          js["stored"] = "trapezoidal integrator, gain folded into the branch gain";
-        } else if (opt.realization == Realization::q31) {
-          js["type"] = "delta";
-          js["stored"] = {{"dp_q", st.dp_q}, {"dp_sh", st.dp_sh}, {"c_q", st.c_q}, {"c_exp", st.c_exp}};
-        } else {
-          js["type"] = "delta";
-          js["stored"] = {{"dp", st.dp}, {"c", st.c}};
-        }
-        secs.push_back(js);
+        jb["sections"][s]["num"] = nd.num;
+        jb["sections"][s]["den"] = nd.den;
       }
-      jb["sections"] = secs;
-      branches.push_back(jb);
     }
-    d["branches"] = branches;
-    designs.push_back(d);
   }
-  doc["designs"] = designs;
   return doc;
 }
 

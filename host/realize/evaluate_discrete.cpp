@@ -35,17 +35,11 @@ design::StepMetrics sampled_step_metrics(const ClosedLoop& cl, double ts_s, doub
 DiscreteEvaluation evaluate_discrete(const design::FopidGains& gains, const design::AvrPlantParams& plant,
                                      const design::EvalOptions& options, const DiscreteOptions& d) {
   design::validate(plant);
-  if (!std::isfinite(d.ts_s) || !(d.ts_s > 0.0)) {
-    throw design::InputError("ts_s", fmt::format("ts_s must be a positive sample time in seconds, got {}", d.ts_s));
-  }
+  validate(d);
+  validate_band_below_nyquist(options.approx.wh_rad_s, d.ts_s);
   const double nyquist = std::numbers::pi / d.ts_s;
   design::ApproxOptions approx = options.approx;
-  if (approx.method != design::Approx::oustaloup) approx.method = design::Approx::oustaloup;
-  if (approx.wh_rad_s >= nyquist) {
-    throw design::InputError(fmt::format("band edge wh = {} rad/s is at or beyond Nyquist pi/Ts = {} rad/s",
-                                         approx.wh_rad_s, nyquist));
-  }
-  if (d.delay_samples < 0) throw design::InputError("delay_samples", "delay_samples must be >= 0");
+  approx.method = design::Approx::oustaloup;
   const design::ControllerModel model = design::build_controller(gains, approx);
 
   DiscreteEvaluation ev;

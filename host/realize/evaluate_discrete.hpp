@@ -13,24 +13,12 @@
 
 #include "host/design/evaluate.hpp"
 #include "host/realize/accuracy.hpp"
+#include "host/realize/discrete_options.hpp"
 #include "host/realize/discretize.hpp"
 #include "host/realize/noise_gain.hpp"
 #include "host/realize/quantize.hpp"
 
 namespace fopid::realize {
-
-struct DiscreteOptions {
-  double ts_s = 1e-3;
-  Realization realization = Realization::float64;
-  Method method = Method::tustin;
-  double prewarp_rad_s = 0.0;
-  double rolloff_rad_s = 0.0;  // <= 0: default_rolloff_rad_s(wh, Ts)
-  int delay_samples = 1;
-  Scaling scaling{};
-  Limits limits{-10.0, 10.0};
-  double step_horizon_s = 10.0;
-  bool accuracy = true;  // compute the frequency-response deviations (skip in the tuner's loop)
-};
 
 struct DiscreteAccuracy {
   Deviation realised_vs_float64;          // over [wb, pi/(2 Ts)]

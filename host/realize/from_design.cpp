@@ -9,8 +9,8 @@ namespace {
 
 void append_factors(ContinuousBranch& b, const design::FractionalPower& op, const char* what) {
   if (op.exact && op.alpha != static_cast<double>(op.integer_power)) {
-    throw design::InputError(fmt::format("{}: an exact fractional operator cannot be realised; "
-                                         "use an Oustaloup approximation (--approx discrete uses it)", what));
+    throw design::InputError("approx", fmt::format("{}: an exact fractional operator cannot be realised; "
+                                                   "use an Oustaloup approximation (`discrete` uses it)", what));
   }
   for (const auto& f : op.factors) {
     if (f.zeros_rad_s.size() != f.poles_rad_s.size()) {

@@ -18,7 +18,7 @@ Realization parse_realization(const std::string& s) {
   if (s == "float32") return Realization::float32;
   if (s == "q31") return Realization::q31;
   if (s == "float64") return Realization::float64;
-  throw design::InputError("unknown realization '" + s + "' (expected float32, q31 or float64)");
+  throw design::InputError("realization", "unknown `realization` '" + s + "' (expected float32, q31 or float64)");
 }
 
 Mantissa to_mantissa(double x, int e_min, int e_max) {

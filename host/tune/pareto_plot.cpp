@@ -2,26 +2,16 @@
 
 #include <fmt/format.h>
 
+#include "common/hosted/quoting.hpp"
 #include "host/tune/paper_table1.hpp"
 
 namespace fopid::tune {
-
-namespace {
-
-// gnuplot single-quoted string: a quote is doubled.
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char ch : s) q += ch == '\'' ? std::string("''") : std::string(1, ch);
-  return q + "'";
-}
-
-}  // namespace
 
 std::string pareto_plot_script(const std::vector<PlotFront>& fronts, const std::string& png_file) {
   std::string s;
   s += "set terminal pngcairo size 900,600 enhanced font 'DejaVu Sans,11'\n";
   // `gnuplot -e "outfile='x'" script` renders elsewhere (the CLI renders to a temp file and renames).
-  s += "if (!exists(\"outfile\")) outfile = " + quoted(png_file) + "\n";
+  s += "if (!exists(\"outfile\")) outfile = " + hosted::gnuplot_quoted(png_file) + "\n";
   s += "set output outfile\n";
   s += "set datafile separator ','\n";
   s += "set logscale x\n";
@@ -41,7 +31,7 @@ std::string pareto_plot_script(const std::vector<PlotFront>& fronts, const std::
   const char* colours[] = {"#1f77b4", "#d62728"};
   for (std::size_t i = 0; i < fronts.size(); ++i) {
     plot += fmt::format("{} skip 1 using 1:2 with points pt 7 ps 0.6 lc rgb '{}' title {}, ",
-                        quoted(fronts[i].csv_file), colours[i % 2], quoted(fronts[i].title));
+                        hosted::gnuplot_quoted(fronts[i].csv_file), colours[i % 2], hosted::gnuplot_quoted(fronts[i].title));
   }
   plot += "$FOPID_T1 using 1:2 with points pt 4 ps 1.8 lw 2 lc rgb 'black' title 'paper FOPID (A1-C1)', ";
   plot += "$FOPID_T1 using 1:2:3 with labels offset 1.5,0.8 notitle, ";

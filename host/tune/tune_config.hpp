@@ -51,9 +51,10 @@ std::vector<double> default_upper(design::ControllerKind kind);
 // mu stops just short of 2 (s * s^0.999), the largest derivative order the runtime can realise.
 std::vector<double> default_upper_discrete(design::ControllerKind kind);
 
-// Fills empty bounds with the defaults; returns "" when the configuration is usable, else a message
-// naming the offending option (--pop, --bounds, --rng, ...).
-std::string finalise_config(TuneConfig& config);
+// Fills empty bounds with the defaults; throws hosted::InputError naming the offending field
+// (population, bounds, rng, ts_s, ...) when the configuration is not usable. It calls the options'
+// own checks (optim::validate, realize::validate, design::validate) rather than repeating them.
+void finalise_config(TuneConfig& config);
 
 const char* controller_name(design::ControllerKind kind);
 

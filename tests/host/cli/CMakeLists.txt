@@ -6,3 +6,4 @@ fopid_add_gtest(test_cli_emit cli test_emit_cli.cpp LIBS nlohmann_json::nlohmann
 add_dependencies(test_cli_emit fopid-tune)
 fopid_add_gtest(test_cli_simulate cli test_simulate_cli.cpp)
 add_dependencies(test_cli_simulate fopid-tune)
+fopid_add_gtest(test_field_flags unit test_field_flags.cpp LIBS fopid_cli_support)

@@ -1,6 +1,7 @@
 #pragma once
 // Runs the built fopid-tune binary the way a user's shell does, capturing exit code, stdout and
 // stderr separately: the CLI tests assert on all three (exit 2, empty stdout, named problem).
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -9,8 +10,11 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace fopid::test {
+
+namespace fs = std::filesystem;
 
 struct CliRun {
   int code;
@@ -37,6 +41,40 @@ inline CliRun run(const std::string& args) {
                           " 2>" + (d / "stderr").string();
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(d / "stdout"), slurp(d / "stderr")};
+}
+
+// A bad command line: exit 2, nothing on stdout, and `names` (the flag or the problem) on stderr.
+inline void expect_usage_error(const std::string& args, const std::string& names) {
+  const CliRun r = run(args);
+  EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+  EXPECT_TRUE(r.out.empty()) << args << " printed: " << r.out;
+  EXPECT_NE(r.err.find(names), std::string::npos) << args << " said: " << r.err;
+}
+
+// The comma-separated fields of one CSV line (no quoting: the tool's own CSV files).
+inline std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> cols;
+  std::stringstream ls(line);
+  std::string f;
+  while (std::getline(ls, f, ',')) cols.push_back(f);
+  return cols;
+}
+
+// The data rows of a CSV text, its header skipped.
+inline std::vector<std::string> csv_rows(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) rows.push_back(line);
+  return rows;
+}
+
+// A front file as the tuner writes one, for `emit --from`.
+inline fs::path write_front(const std::string& name, const std::string& csv) {
+  const fs::path p = scratch() / name;
+  std::ofstream(p) << csv;
+  return p;
 }
 
 }  // namespace fopid::test

@@ -17,24 +17,31 @@
 #include <sstream>
 #include <string>
 
-namespace fs = std::filesystem;
-
 namespace {
 
-using fopid::test::CliRun;
-using fopid::test::run;
-using fopid::test::scratch;
-using fopid::test::slurp;
+using namespace fopid::test;
 
 const std::string kB1 = "--gains 0.963224,0.359946,0.281638,0.549116,1.830795";
 const std::string kC1 = "--gains 1.037678,0.365733,0.654623,0.549738,1.871652";
 
+const std::string kTwoRowFront = "kp,ki,kd,lambda,mu,wgc_rad_s,pm_deg\n"
+                                 "0.963224,0.359946,0.281638,0.549116,1.830795,48.9,79.1\n"
+                                 "1.037678,0.365733,0.654623,0.549738,1.871652,111.2,48.3\n";
+
 void expect_rejected(const std::string& args, const std::string& names, const fs::path& header) {
-  const CliRun r = run(args);
-  EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
-  EXPECT_TRUE(r.out.empty()) << args << " printed: " << r.out;
-  EXPECT_NE(r.err.find(names), std::string::npos) << args << " said: " << r.err;
+  expect_usage_error(args, names);
   EXPECT_FALSE(fs::exists(header)) << args;
+}
+
+// emit --from FRONT with the given picks, float32 at 1 ms, into OUT/NAME.{h,json}.
+CliRun emit_picked(const fs::path& front, const std::string& picks, const std::string& name, const fs::path& out) {
+  return run("emit --from " + front.string() + " " + picks + " --ts 0.001 --realization float32 --band 0.01,1000 --name " +
+             name + " --out " + out.string());
+}
+
+double picked_kp(const fs::path& json, int design) {
+  const auto j = nlohmann::json::parse(slurp(json));
+  return j["designs"][design]["design"]["gains"]["kp"].get<double>();
 }
 
 }  // namespace
@@ -76,10 +83,7 @@ TEST(CliEmit, BadInputExitsTwoAndWritesNothing) {
   expect_rejected("emit " + kB1 + " --ts 0.001 --band 0.01,4000 --name x --out " + out.string(), "Nyquist", header);
   expect_rejected("emit " + kB1 + " --ts 0.001 --realization q15" + tail, "realization", header);
   expect_rejected("emit " + kB1 + " --ts 0.001 --name 9x --out " + out.string(), "identifier", fs::path(out / "9x.h"));
-  const fs::path front = scratch() / "pareto.csv";
-  std::ofstream(front) << "kp,ki,kd,lambda,mu,wgc_rad_s,pm_deg\n"
-                       << "0.963224,0.359946,0.281638,0.549116,1.830795,48.9,79.1\n"
-                       << "1.037678,0.365733,0.654623,0.549738,1.871652,111.2,48.3\n";
+  const fs::path front = write_front("pareto.csv", kTwoRowFront);
   expect_rejected("emit --from " + front.string() + " --pick pm=120 --ts 0.001" + tail, "matches no row", header);
   expect_rejected("emit --from " + front.string() + " --pick row=3 --ts 0.001" + tail, "matches no row", header);
   // C1 at Ts = 20 ms (band below Nyquist 157 rad/s): the sampled loop is unstable.
@@ -92,34 +96,23 @@ TEST(CliEmit, BadInputExitsTwoAndWritesNothing) {
 
 TEST(CliEmit, PickFromFront) {
   const fs::path out = scratch() / "pick";
-  const fs::path front = scratch() / "pareto2.csv";
-  std::ofstream(front) << "kp,ki,kd,lambda,mu,wgc_rad_s,pm_deg\n"
-                       << "0.963224,0.359946,0.281638,0.549116,1.830795,48.9,79.1\n"
-                       << "1.037678,0.365733,0.654623,0.549738,1.871652,111.2,48.3\n";
-  const CliRun r = run("emit --from " + front.string() +
-                       " --pick pm=70 --pick wgc=100 --ts 0.001 --realization float32 --band 0.01,1000 --name f --out " +
-                       out.string());
+  const CliRun r = emit_picked(write_front("pareto2.csv", kTwoRowFront), "--pick pm=70 --pick wgc=100", "f", out);
   ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = nlohmann::json::parse(slurp(out / "f.json"));
-  EXPECT_DOUBLE_EQ(j["designs"][0]["design"]["gains"]["kp"].get<double>(), 0.963224);
-  EXPECT_DOUBLE_EQ(j["designs"][1]["design"]["gains"]["kp"].get<double>(), 1.037678);
+  EXPECT_DOUBLE_EQ(picked_kp(out / "f.json", 0), 0.963224);
+  EXPECT_DOUBLE_EQ(picked_kp(out / "f.json", 1), 1.037678);
 }
 
 TEST(CliEmit, FrontWithNonFiniteMarginsAsTheTunerWritesIt) {
   // The tuner writes gm_db = inf and wpc_rad_s = nan when a loop has no phase crossover; such a
   // front must be pickable, while a non-finite gain in the picked row is still refused.
   const fs::path out = scratch() / "pick_inf";
-  const fs::path front = scratch() / "pareto_inf.csv";
-  std::ofstream(front) << "wgc_rad_s,pm_deg,kp,ki,kd,lambda,mu,gm_db,wpc_rad_s\n"
-                       << "48.9,79.1,0.963224,0.359946,0.281638,0.549116,1.830795,inf,nan\n"
-                       << "111.2,48.3,nan,0.365733,0.654623,0.549738,1.871652,inf,nan\n";
-  const CliRun ok = run("emit --from " + front.string() +
-                        " --pick pm=70 --ts 0.001 --realization float32 --band 0.01,1000 --name g --out " + out.string());
+  const fs::path front = write_front("pareto_inf.csv", "wgc_rad_s,pm_deg,kp,ki,kd,lambda,mu,gm_db,wpc_rad_s\n"
+                                                      "48.9,79.1,0.963224,0.359946,0.281638,0.549116,1.830795,inf,nan\n"
+                                                      "111.2,48.3,nan,0.365733,0.654623,0.549738,1.871652,inf,nan\n");
+  const CliRun ok = emit_picked(front, "--pick pm=70", "g", out);
   ASSERT_EQ(ok.code, 0) << ok.err;
-  const auto j = nlohmann::json::parse(slurp(out / "g.json"));
-  EXPECT_DOUBLE_EQ(j["designs"][0]["design"]["gains"]["kp"].get<double>(), 0.963224);
-  const CliRun bad = run("emit --from " + front.string() +
-                         " --pick row=2 --ts 0.001 --realization float32 --band 0.01,1000 --name h --out " + out.string());
+  EXPECT_DOUBLE_EQ(picked_kp(out / "g.json", 0), 0.963224);
+  const CliRun bad = emit_picked(front, "--pick row=2", "h", out);
   EXPECT_EQ(bad.code, 2);
   EXPECT_TRUE(bad.out.empty());
   EXPECT_FALSE(fs::exists(out / "h.h"));

@@ -15,14 +15,9 @@
 #include <sstream>
 #include <string>
 
-namespace fs = std::filesystem;
-
 namespace {
 
-using fopid::test::CliRun;
-using fopid::test::run;
-using fopid::test::scratch;
-using fopid::test::slurp;
+using namespace fopid::test;
 
 fs::path write(const std::string& name, const std::string& content) {
   const fs::path p = scratch() / name;
@@ -41,13 +36,6 @@ class ScratchCleanup : public ::testing::Environment {
 };
 [[maybe_unused]] ::testing::Environment* const kCleanup =
     ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
-
-void expect_usage_error(const std::string& args, const std::string& names) {
-  const CliRun r = run(args);
-  EXPECT_EQ(r.code, 2) << args;
-  EXPECT_TRUE(r.out.empty()) << args << " printed: " << r.out;
-  EXPECT_NE(r.err.find(names), std::string::npos) << args << " said: " << r.err;
-}
 
 }  // namespace
 

@@ -10,10 +10,7 @@
 
 #include "cli_run.hpp"
 
-namespace fs = std::filesystem;
-using fopid::test::run;
-using fopid::test::scratch;
-using fopid::test::slurp;
+using namespace fopid::test;
 
 TEST(CliSimulate, WritesOneRowPerPeriod) {
   const fs::path out = scratch() / "b2.csv";
@@ -64,10 +61,7 @@ TEST(CliSimulate, BadInputExitsTwoAndWritesNothing) {
       {"simulate --gains 1,1,1,1.5,1.5 --out " + out.string(), "lambda"},
   };
   for (const auto& c : cases) {
-    const auto r = run(c.args);
-    EXPECT_EQ(r.code, 2) << c.args;
-    EXPECT_TRUE(r.out.empty()) << c.args;
-    EXPECT_NE(r.err.find(c.names), std::string::npos) << c.args << " said: " << r.err;
+    expect_usage_error(c.args, c.names);
     EXPECT_FALSE(fs::exists(out)) << c.args;
   }
 }

@@ -15,14 +15,9 @@
 #include <sstream>
 #include <string>
 
-namespace fs = std::filesystem;
-
 namespace {
 
-using fopid::test::CliRun;
-using fopid::test::run;
-using fopid::test::scratch;
-using fopid::test::slurp;
+using namespace fopid::test;
 
 std::set<std::string> listing(const fs::path& dir) {
   std::set<std::string> names;
@@ -133,10 +128,7 @@ TEST(CliTune, BadInputExitsTwoAndLeavesDirUntouched) {
       {"tune --archive 1 --out " + d.string(), "--archive"},
   };
   for (const auto& c : cases) {
-    const auto r = run(c.args);
-    EXPECT_EQ(r.code, 2) << c.args;
-    EXPECT_TRUE(r.out.empty()) << c.args;
-    EXPECT_NE(r.err.find(c.names), std::string::npos) << c.args << " said: " << r.err;
+    expect_usage_error(c.args, c.names);
     EXPECT_EQ(listing(d), before) << c.args;
   }
 }
@@ -161,42 +153,27 @@ TEST(CliTune, DiscreteFrontIsTheDeployedLoopsAndDeterministic) {
   EXPECT_DOUBLE_EQ(j["config"]["upper_bounds"][3].get<double>(), 1.0);
 
   // Gains of the front into a batch file, evaluated by the analysis command.
-  std::istringstream csv(front);
-  std::string line;
-  std::getline(csv, line);
   std::vector<std::vector<double>> rows;
-  while (std::getline(csv, line)) {
-    std::vector<double> v;
-    std::stringstream ls(line);
-    std::string f;
-    while (std::getline(ls, f, ',')) v.push_back(std::stod(f));
-    rows.push_back(v);
-  }
-  ASSERT_GE(rows.size(), 3u);
   // pareto.csv prints shortest round-trip decimals, so the gains pass through text unchanged.
   std::string batch = "kp,ki,kd,lambda,mu\n";
-  std::istringstream again(front);
-  std::getline(again, line);
-  while (std::getline(again, line)) {
-    std::stringstream ls(line);
-    std::string f;
-    std::vector<std::string> cols;
-    while (std::getline(ls, f, ',')) cols.push_back(f);
+  for (const auto& row : csv_rows(front)) {
+    const auto cols = csv_fields(row);
+    std::vector<double> v;
+    for (const auto& f : cols) v.push_back(std::stod(f));
+    rows.push_back(v);
     batch += cols[2] + "," + cols[3] + "," + cols[4] + "," + cols[5] + "," + cols[6] + "\n";
   }
+  ASSERT_GE(rows.size(), 3u);
   std::ofstream(d / "batch.csv") << batch;
   const auto e = run("evaluate --controller fopid --approx discrete --ts 1e-3 --realization float32 "
                      "--band 0.01,1000 --batch " + (d / "batch.csv").string());
   ASSERT_EQ(e.code, 0) << e.err;
-  std::istringstream out(e.out);
-  std::getline(out, line);
-  EXPECT_EQ(line.substr(0, line.find(",wgc")), "kp,ki,kd,lambda,mu") << line;
+  const std::string header = e.out.substr(0, e.out.find('\n'));
+  EXPECT_EQ(header.substr(0, header.find(",wgc")), "kp,ki,kd,lambda,mu") << header;
   std::size_t k = 0;
-  while (std::getline(out, line) && k < rows.size()) {
-    std::stringstream ls(line);
-    std::string f;
-    std::vector<std::string> cols;
-    while (std::getline(ls, f, ',')) cols.push_back(f);
+  for (const auto& line : csv_rows(e.out)) {
+    if (k >= rows.size()) break;
+    const auto cols = csv_fields(line);
     ASSERT_GE(cols.size(), 7u) << line;
     EXPECT_NEAR(std::stod(cols[5]), rows[k][0], 1e-9 * rows[k][0]) << "row " << k << " wgc";
     EXPECT_NEAR(std::stod(cols[6]), rows[k][1], 1e-9) << "row " << k << " pm";

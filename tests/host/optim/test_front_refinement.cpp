@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/hosted/input_error.hpp"
 #include "host/optim/hypervolume.hpp"
 #include "host/optim/make_random_source.hpp"
 #include "host/optim/nsga2.hpp"
@@ -74,10 +75,10 @@ TEST(FrontRefinement, SameArchiveAtAnyThreadCount) {
 TEST(FrontRefinement, RejectsBadOptions) {
   FrontRefinementOptions o;
   o.sigma_end = 2.0 * o.sigma_start;
-  EXPECT_NE(check_options(o), "");
+  EXPECT_THROW(validate(o), fopid::hosted::InputError);
   o = {};
   o.ends_share = 1.5;
-  EXPECT_NE(check_options(o), "");
+  EXPECT_THROW(validate(o), fopid::hosted::InputError);
   o = {};
-  EXPECT_EQ(check_options(o), "");
+  EXPECT_NO_THROW(validate(o));
 }

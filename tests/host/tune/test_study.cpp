@@ -12,7 +12,7 @@ TEST(Study, ArmsSeedsAndPairwiseTests) {
   c.nsga2.generations = 3;
   c.nsga2.gamultiobj.elite_count = 2;
   c.threads = 2;
-  ASSERT_EQ(tune::finalise_config(c), "");
+  ASSERT_NO_THROW(tune::finalise_config(c));
   const auto r = tune::run_study(c, {"henon", "prng"}, {0.2, 0.8}, 3);
   ASSERT_EQ(r.arms.size(), 4u);
   for (const auto& a : r.arms) EXPECT_EQ(a.hypervolume.size(), 3u);

@@ -4,23 +4,36 @@
 
 #include <limits>
 
+#include "common/hosted/input_error.hpp"
+
 using namespace fopid;
 
 namespace {
 
-std::string error_of(void (*edit)(tune::TuneConfig&)) {
+struct Refusal {
+  std::string field, message;
+};
+
+// The field and message of the configuration's error; empty when it is usable.
+Refusal error_of(void (*edit)(tune::TuneConfig&)) {
   tune::TuneConfig c;
   edit(c);
-  return tune::finalise_config(c);
+  try {
+    tune::finalise_config(c);
+  } catch (const hosted::InputError& e) {
+    return {e.field(), e.what()};
+  }
+  return {};
 }
 
-bool mentions(const std::string& s, const std::string& what) { return s.find(what) != std::string::npos; }
+bool mentions(const Refusal& r, const std::string& what) { return r.message.find(what) != std::string::npos; }
+bool names(const Refusal& r, const std::string& field) { return r.field == field; }
 
 }  // namespace
 
 TEST(TuneConfig, DefaultsAreThePapersSetting) {
   tune::TuneConfig c;
-  ASSERT_EQ(tune::finalise_config(c), "");
+  ASSERT_NO_THROW(tune::finalise_config(c));
   EXPECT_EQ(c.rng, "henon");
   EXPECT_EQ(c.nsga2.operators, optim::OperatorSet::gamultiobj);
   EXPECT_EQ(c.nsga2.population, 200u);
@@ -32,10 +45,17 @@ TEST(TuneConfig, DefaultsAreThePapersSetting) {
   EXPECT_EQ(c.eval.approx.method, design::Approx::exact);
 }
 
-TEST(TuneConfig, BadInputNamesTheOption) {
-  EXPECT_TRUE(mentions(error_of([](tune::TuneConfig& c) { c.nsga2.population = 3; }), "--pop"));
-  EXPECT_TRUE(mentions(error_of([](tune::TuneConfig& c) { c.nsga2.generations = 0; }), "--gen"));
-  EXPECT_TRUE(mentions(error_of([](tune::TuneConfig& c) { c.rng = "mersenne"; }), "--rng"));
+TEST(TuneConfig, BadInputNamesTheField) {
+  EXPECT_TRUE(names(error_of([](tune::TuneConfig& c) { c.nsga2.population = 3; }), "population"));
+  EXPECT_TRUE(names(error_of([](tune::TuneConfig& c) { c.nsga2.generations = 0; }), "generations"));
+  EXPECT_TRUE(names(error_of([](tune::TuneConfig& c) { c.rng = "mersenne"; }), "rng"));
+  EXPECT_TRUE(names(error_of([](tune::TuneConfig& c) {
+                      c.discrete = realize::DiscreteOptions{};
+                      c.lower = {0, 0, 0, 0, 0};
+                      c.upper = {10, 10, 10, 2, 1};
+                    }),
+                    "bounds"))
+      << "the runtime realises lambda <= 1";
   EXPECT_TRUE(mentions(error_of([](tune::TuneConfig& c) {
                          c.lower = {0, 0, 5, 0, 0};
                          c.upper = {10, 10, 1, 2, 2};
@@ -46,14 +66,25 @@ TEST(TuneConfig, BadInputNamesTheOption) {
                          c.upper = {10, std::numeric_limits<double>::infinity(), 10, 2, 2};
                        }),
                        "not finite"));
-  EXPECT_TRUE(mentions(error_of([](tune::TuneConfig& c) {
-                         c.lower = {0, 0, 0};
-                         c.upper = {1, 1, 1};
-                       }),
-                       "--bounds"));
-  EXPECT_TRUE(mentions(error_of([](tune::TuneConfig& c) { c.nsga2.gamultiobj.crossover_fraction = 2; }),
-                       "--cr"));
-  EXPECT_TRUE(mentions(error_of([](tune::TuneConfig& c) { c.nsga2.gamultiobj.elite_count = 200; }),
-                       "--elite"));
-  EXPECT_TRUE(mentions(error_of([](tune::TuneConfig& c) { c.constraints.max_ms = 0.5; }), "--max-ms"));
+  EXPECT_TRUE(names(error_of([](tune::TuneConfig& c) {
+                      c.lower = {0, 0, 0};
+                      c.upper = {1, 1, 1};
+                    }),
+                    "bounds"));
+  EXPECT_TRUE(names(error_of([](tune::TuneConfig& c) { c.nsga2.gamultiobj.crossover_fraction = 2; }),
+                    "gamultiobj.crossover_fraction"));
+  EXPECT_TRUE(names(error_of([](tune::TuneConfig& c) { c.nsga2.gamultiobj.elite_count = 200; }),
+                    "gamultiobj.elite_count"));
+  EXPECT_TRUE(names(error_of([](tune::TuneConfig& c) { c.constraints.max_ms = 0.5; }), "constraints.max_ms"));
+}
+
+TEST(TuneConfig, MessagesSpeakOfFieldsNotFlags) {
+  const Refusal r = error_of([](tune::TuneConfig& c) { c.nsga2.population = 3; });
+  EXPECT_TRUE(mentions(r, "`population` must be >= 4")) << r.message;
+  EXPECT_EQ(r.message.find("--"), std::string::npos) << "the library knows no flags: " << r.message;
+  const Refusal ts = error_of([](tune::TuneConfig& c) {
+    c.discrete = realize::DiscreteOptions{};
+    c.discrete->ts_s = 0.0;
+  });
+  EXPECT_TRUE(names(ts, "ts_s")) << ts.field;
 }

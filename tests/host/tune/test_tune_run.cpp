@@ -16,7 +16,7 @@ tune::TuneConfig small(std::size_t threads, const char* rng) {
   c.nsga2.generations = 6;
   c.nsga2.gamultiobj.elite_count = 4;
   c.threads = threads;
-  EXPECT_EQ(tune::finalise_config(c), "");
+  EXPECT_NO_THROW(tune::finalise_config(c));
   return c;
 }
 
@@ -28,8 +28,8 @@ TEST(TuneRun, PidFrontIsByteIdenticalAcrossThreadCounts) {
     c1.controller = c2.controller = design::ControllerKind::pid;
     c1.lower = c2.lower = {};
     c1.upper = c2.upper = {};
-    ASSERT_EQ(tune::finalise_config(c1), "");
-    ASSERT_EQ(tune::finalise_config(c2), "");
+    ASSERT_NO_THROW(tune::finalise_config(c1));
+    ASSERT_NO_THROW(tune::finalise_config(c2));
     const auto a = tune::run_tune(c1);
     const auto b = tune::run_tune(c2);
     EXPECT_EQ(tune::pareto_csv(a.front), tune::pareto_csv(b.front)) << rng;

@@ -1,0 +1,77 @@
+#include "host/cli/field_flags.hpp"
+
+#include <map>
+
+namespace fopid::cli {
+
+std::string flag_of(const std::string& field) {
+  static const std::map<std::string, std::string> flags{
+      // design (approximation, plant)
+      {"approx", "--approx"},
+      {"order", "--order"},
+      {"band", "--band"},
+      {"split_integer", "--no-split"},
+      {"!split_integer", "--no-split"},  // a message's "`!split_integer`": the split turned off
+      {"gains", "--gains"},
+      // optim (NSGA-II and front refinement)
+      {"population", "--pop"},
+      {"generations", "--gen"},
+      {"gamultiobj.elite_count", "--elite"},
+      {"gamultiobj.crossover_fraction", "--cr"},
+      {"gamultiobj.pareto_fraction", "--pareto-fraction"},
+      {"refinement.rounds", "--refine"},
+      {"refinement.sigma_start", "--refine-sigma"},
+      {"refinement.sigma_end", "--refine-sigma"},
+      {"refinement.children_per_round", "--pop"},
+      {"bounds", "--bounds"},
+      // tune
+      {"rng", "--rng"},
+      {"threads", "--threads"},
+      {"archive_size", "--archive"},
+      {"restarts", "--restarts"},
+      {"discrete", "--approx discrete"},
+      {"constraints.max_ms", "--max-ms"},
+      {"constraints.min_gm_db", "--min-gm-db"},
+      {"constraints.max_wgc_rad_s", "--max-wgc"},
+      {"constraints.max_noise_gain", "--max-noise-gain"},
+      // realize (the deployed controller) and emit
+      {"ts_s", "--ts"},
+      {"realization", "--realization"},
+      {"prewarp_rad_s", "--prewarp"},
+      {"rolloff_rad_s", "--rolloff"},
+      {"delay_samples", "--delay"},
+      {"scaling.error_full_scale", "--error-fs"},
+      {"scaling.command_full_scale", "--command-fs"},
+      {"limits", "--limits"},
+      {"name", "--name"},
+      // simulate
+      {"duration_s", "--duration"},
+      {"setpoint_rate_pu_s", "--setpoint-rate"},
+      {"field_limits", "--field-limits"},
+  };
+  const auto it = flags.find(field);
+  return it != flags.end() ? it->second : std::string();
+}
+
+std::string in_flag_terms(const hosted::InputError& error) {
+  const std::string message = error.what();
+  std::string out;
+  std::size_t from = 0;
+  for (;;) {
+    const std::size_t open = message.find('`', from);
+    const std::size_t close = open == std::string::npos ? open : message.find('`', open + 1);
+    if (close == std::string::npos) {
+      out += message.substr(from);
+      break;
+    }
+    const std::string field = message.substr(open + 1, close - open - 1);
+    const std::string flag = flag_of(field);
+    out += message.substr(from, open - from) + (flag.empty() ? field : flag);
+    from = close + 1;
+  }
+  const std::string flag = flag_of(error.field());
+  if (flag.empty() || out.find(flag) != std::string::npos) return out;
+  return flag + ": " + out;
+}
+
+}  // namespace fopid::cli

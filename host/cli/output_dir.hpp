@@ -1,0 +1,15 @@
+#pragma once
+// The --out directory of a subcommand: checked before any work (so a long run does not end in a
+// path that cannot be written) and created just before the outputs are written.
+#include <filesystem>
+#include <string>
+
+namespace fopid::cli {
+
+// UsageError naming --out unless `dir` is a writable directory or can be created as one.
+void check_output_dir(const std::string& dir);
+
+// Creates `dir` and its parents; UsageError naming --out when it cannot.
+std::filesystem::path make_output_dir(const std::string& dir);
+
+}  // namespace fopid::cli

@@ -1,0 +1,40 @@
+#include "host/realize/discrete_options.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "host/design/input_error.hpp"
+
+namespace fopid::realize {
+
+void validate(const DiscreteOptions& d) {
+  using design::InputError;
+  if (!std::isfinite(d.ts_s) || !(d.ts_s > 0.0)) {
+    throw InputError("ts_s", fmt::format("`ts_s` must be a positive sample time in seconds, got {}", d.ts_s));
+  }
+  if (!(d.prewarp_rad_s >= 0.0)) throw InputError("prewarp_rad_s", "`prewarp_rad_s` must be >= 0");
+  if (!(d.rolloff_rad_s >= 0.0)) throw InputError("rolloff_rad_s", "`rolloff_rad_s` must be >= 0");
+  if (d.delay_samples < 0 || d.delay_samples > kMaxDelaySamples) {
+    throw InputError("delay_samples", fmt::format("`delay_samples` must be in [0, {}] samples", kMaxDelaySamples));
+  }
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(d.scaling.error_full_scale) || !positive(d.scaling.command_full_scale)) {
+    throw InputError(positive(d.scaling.error_full_scale) ? "scaling.command_full_scale" : "scaling.error_full_scale",
+                     "`scaling.error_full_scale` and `scaling.command_full_scale` must be > 0");
+  }
+  if (!std::isfinite(d.limits.out_min) || !std::isfinite(d.limits.out_max) || !(d.limits.out_min < d.limits.out_max)) {
+    throw InputError("limits", "`limits` must be finite with out_min < out_max");
+  }
+}
+
+void validate_band_below_nyquist(double wh_rad_s, double ts_s) {
+  const double nyquist_rad_s = std::numbers::pi / ts_s;
+  if (wh_rad_s >= nyquist_rad_s) {
+    throw design::InputError("band", fmt::format("`band`: upper edge wh = {} rad/s is at or beyond Nyquist pi/Ts = {:.6g} rad/s",
+                                                 wh_rad_s, nyquist_rad_s));
+  }
+}
+
+}  // namespace fopid::realize
