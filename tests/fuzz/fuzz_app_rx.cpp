@@ -16,6 +16,7 @@
 #include "common/runtime/controller.hpp"
 #include "common/runtime/table.hpp"
 #include "firmware/app/control_app.hpp"
+#include "tests/common/runtime/design_builder.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
 
 namespace {
@@ -24,33 +25,18 @@ namespace rt = fopid::runtime;
 namespace fw = fopid::fw;
 namespace can = fopid::can;
 
+// The integral branch has a lag, then a lead (an Oustaloup-like pair); the derivative branch is a
+// differentiator with roll-off.
 constexpr rt::Design<rt::Float32> make_design(float kp, float gi, float kd, float lo, float hi) {
-  rt::Design<rt::Float32> d{};
-  d.n_branches = 3;
-  d.out_min = lo;
-  d.out_max = hi;
-  d.branches[0].kind = rt::BranchKind::proportional;
-  d.branches[0].gain = kp;
-  d.branches[1].kind = rt::BranchKind::integral;
-  d.branches[1].gain = gi;
-  d.branches[1].n_sections = 2;
-  d.branches[1].sections[0] = {0.002f, 0.5f};   // a lag, then a lead: Oustaloup-like pair
-  d.branches[1].sections[1] = {0.02f, -0.4f};
-  d.branches[2].kind = rt::BranchKind::derivative;
-  d.branches[2].gain = kd;
-  d.branches[2].n_sections = 1;
-  d.branches[2].sections[0] = {0.3f, -1.0f};    // differentiator with roll-off
-  return d;
+  return rt::test::DesignBuilder<rt::Float32>(lo, hi)
+      .p(kp)
+      .i(gi, {{0.002f, 0.5f}, {0.02f, -0.4f}})
+      .d(kd, {{0.3f, -1.0f}})
+      .design;
 }
 
 constexpr rt::Table<rt::Float32, 2> make_table() {
-  rt::Table<rt::Float32, 2> t{};
-  t.format = rt::kFormatVersion;
-  t.realization = rt::Float32::id;
-  t.ts_s = 0.001f;
-  t.error_full_scale = 1.0f;
-  t.command_full_scale = 1.0f;
-  t.n_designs = 2;
+  auto t = rt::test::table_of<rt::Float32, 2>(0.001f, 1.0f, 1.0f);
   t.designs[0] = make_design(0.96f, 0.00018f, 28.0f, -8.0f, 8.0f);
   t.designs[1] = make_design(0.12f, 0.000024f, 180.0f, -12.0f, 12.0f);
   t.checksum = rt::content_checksum(t);

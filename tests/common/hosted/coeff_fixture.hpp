@@ -10,6 +10,7 @@
 #include <string>
 
 #include "common/runtime/table.hpp"
+#include "tests/common/runtime/design_builder.hpp"
 
 namespace fopid::hosted::test {
 
@@ -25,27 +26,8 @@ struct PidFixture {
 
 inline std::uint32_t fixture_checksum(const PidFixture& p) {
   namespace rt = fopid::runtime;
-  rt::Table<rt::Float32, 1> t{};
-  t.format = rt::kFormatVersion;
-  t.realization = rt::Float32::id;
-  t.ts_s = p.ts_s;
-  t.error_full_scale = 1.0f;
-  t.command_full_scale = 1.0f;
-  t.n_designs = 1;
-  auto& d = t.designs[0];
-  d.n_branches = 3;
-  d.out_min = p.out_min;
-  d.out_max = p.out_max;
-  d.branches[0].kind = rt::BranchKind::proportional;
-  d.branches[0].gain = p.kp;
-  d.branches[0].n_sections = 0;
-  d.branches[1].kind = rt::BranchKind::integral;
-  d.branches[1].gain = p.gi;
-  d.branches[1].n_sections = 0;
-  d.branches[2].kind = rt::BranchKind::derivative;
-  d.branches[2].gain = p.kd;
-  d.branches[2].n_sections = 1;
-  d.branches[2].sections[0] = {p.d_dp, -1.0f};
+  auto t = rt::test::table_of<rt::Float32, 1>(p.ts_s, 1.0f, 1.0f);
+  t.designs[0] = rt::test::DesignBuilder<rt::Float32>(p.out_min, p.out_max).p(p.kp).i(p.gi).d(p.kd, {{p.d_dp, -1.0f}}).design;
   return rt::content_checksum(t);
 }
 

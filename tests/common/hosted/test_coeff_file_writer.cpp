@@ -8,6 +8,7 @@
 
 #include "common/hosted/coeff_file.hpp"
 #include "common/hosted/coeff_file_writer.hpp"
+#include "tests/common/runtime/design_builder.hpp"
 
 namespace {
 
@@ -18,19 +19,7 @@ namespace rt = fopid::runtime;
 template <class R>
 rt::Design<R> pid_design(typename R::Gain kp, typename R::Gain gi, typename R::Gain kd, typename R::Section roll_off,
                          typename R::signal_type out_min, typename R::signal_type out_max) {
-  rt::Design<R> d{};
-  d.n_branches = 3;
-  d.branches[0].kind = rt::BranchKind::proportional;
-  d.branches[0].gain = kp;
-  d.branches[1].kind = rt::BranchKind::integral;
-  d.branches[1].gain = gi;
-  d.branches[2].kind = rt::BranchKind::derivative;
-  d.branches[2].gain = kd;
-  d.branches[2].n_sections = 1;
-  d.branches[2].sections[0] = roll_off;
-  d.out_min = out_min;
-  d.out_max = out_max;
-  return d;
+  return rt::test::DesignBuilder<R>(out_min, out_max).p(kp).i(gi).d(kd, {roll_off}).design;
 }
 
 CoeffTable<rt::Float32> float32_table() {

@@ -2,6 +2,7 @@
 // response against the closed-form impulse response, saturation, anti-windup, reset, bumpless
 // start and the NaN guard.
 #include "common/runtime/controller.hpp"
+#include "tests/common/runtime/design_builder.hpp"
 
 #include <gtest/gtest.h>
 
@@ -64,15 +65,7 @@ Golden load_golden() {
 
 template <typename T, std::uint32_t Id>
 rt::Design<rt::FloatRealization<T, Id>> pi_design(T kp, T k_int, T lo, T hi) {
-  rt::Design<rt::FloatRealization<T, Id>> d{};
-  d.n_branches = 2;
-  d.out_min = lo;
-  d.out_max = hi;
-  d.branches[0].kind = rt::BranchKind::proportional;
-  d.branches[0].gain = kp;
-  d.branches[1].kind = rt::BranchKind::integral;
-  d.branches[1].gain = k_int;
-  return d;
+  return rt::test::DesignBuilder<rt::FloatRealization<T, Id>>(lo, hi).p(kp).i(k_int).design;
 }
 
 }  // namespace
@@ -93,19 +86,9 @@ TEST(ControllerQ31, GoldenVectorsBitExact) {
 // = c dp p^(n-1). Slow pole (dp = 2e-5), as at the lower Oustaloup band edge at 1 ms.
 TEST(ControllerSection, ImpulseResponseMatchesClosedForm) {
   const double dp = 2e-5, c = -0.37;
-  rt::Design<rt::Float64> d64{};
-  d64.n_branches = 1;
-  d64.out_min = -10.0;
-  d64.out_max = 10.0;
-  d64.branches[0].kind = rt::BranchKind::proportional;
-  d64.branches[0].gain = 1.0;
-  d64.branches[0].n_sections = 1;
-  d64.branches[0].sections[0] = {dp, c};
-  rt::Design<rt::Float32> d32{};
-  d32.n_branches = 1;
-  d32.out_min = -10.0f;
-  d32.out_max = 10.0f;
-  d32.branches[0] = {rt::BranchKind::proportional, 1.0f, 1, {{static_cast<float>(dp), static_cast<float>(c)}}};
+  const auto d64 = rt::test::DesignBuilder<rt::Float64>(-10.0, 10.0).p(1.0, {{dp, c}}).design;
+  const auto d32 =
+      rt::test::DesignBuilder<rt::Float32>(-10.0f, 10.0f).p(1.0f, {{static_cast<float>(dp), static_cast<float>(c)}}).design;
   rt::Design<rt::Q31> dq{};
   dq.n_branches = 1;
   dq.out_min = INT32_MIN;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "common/runtime/controller.hpp"
+#include "tests/common/runtime/design_builder.hpp"
 
 namespace {
 
@@ -15,19 +16,7 @@ namespace rt = fopid::runtime;
 // P 0.5, trapezoidal integrator increment gain 0.01, derivative 0.2 with the roll-off section
 // dp = 0.5, c = -1 (zero at z = 1): limits +-5.
 rt::Design<rt::Float32> pid() {
-  rt::Design<rt::Float32> d{};
-  d.n_branches = 3;
-  d.out_min = -5.0f;
-  d.out_max = 5.0f;
-  d.branches[0].kind = rt::BranchKind::proportional;
-  d.branches[0].gain = 0.5f;
-  d.branches[1].kind = rt::BranchKind::integral;
-  d.branches[1].gain = 0.01f;
-  d.branches[2].kind = rt::BranchKind::derivative;
-  d.branches[2].gain = 0.2f;
-  d.branches[2].n_sections = 1;
-  d.branches[2].sections[0] = {0.5f, -1.0f};
-  return d;
+  return rt::test::DesignBuilder<rt::Float32>(-5.0f, 5.0f).p(0.5f).i(0.01f).d(0.2f, {{0.5f, -1.0f}}).design;
 }
 
 TEST(DerivativeSplit, DerivativeOnlyKeepsJustTheDerivativeBranch) {

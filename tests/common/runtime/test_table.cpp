@@ -3,28 +3,16 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/common/runtime/design_builder.hpp"
+
 namespace rt = fopid::runtime;
 
 namespace {
 
 constexpr rt::Table<rt::Float32, 2> make_table() {
-  rt::Table<rt::Float32, 2> t{};
-  t.format = rt::kFormatVersion;
-  t.realization = rt::Float32::id;
-  t.ts_s = 1e-3f;
-  t.error_full_scale = 1.0f;
-  t.command_full_scale = 10.0f;
-  t.n_designs = 2;
+  auto t = rt::test::table_of<rt::Float32, 2>(1e-3f, 1.0f, 10.0f);
   for (auto& d : t.designs) {
-    d.n_branches = 2;
-    d.out_min = -5.0f;
-    d.out_max = 5.0f;
-    d.branches[0].kind = rt::BranchKind::proportional;
-    d.branches[0].gain = 1.5f;
-    d.branches[1].kind = rt::BranchKind::integral;
-    d.branches[1].gain = 2e-4f;
-    d.branches[1].n_sections = 1;
-    d.branches[1].sections[0] = {1e-5f, -0.4f};
+    d = rt::test::DesignBuilder<rt::Float32>(-5.0f, 5.0f).p(1.5f).i(2e-4f, {{1e-5f, -0.4f}}).design;
   }
   t.checksum = rt::content_checksum(t);
   return t;
@@ -78,13 +66,7 @@ TEST(TableValidation, ChecksumCoversEveryCoefficient) {
 }
 
 TEST(TableValidation, Q31RangesAreChecked) {
-  rt::Table<rt::Q31, 1> t{};
-  t.format = rt::kFormatVersion;
-  t.realization = rt::Q31::id;
-  t.ts_s = 1e-4f;
-  t.error_full_scale = 1.0f;
-  t.command_full_scale = 1.0f;
-  t.n_designs = 1;
+  auto t = rt::test::table_of<rt::Q31, 1>(1e-4f, 1.0f, 1.0f);
   t.designs[0].n_branches = 1;
   t.designs[0].out_min = -1000;
   t.designs[0].out_max = 1000;

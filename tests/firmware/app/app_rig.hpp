@@ -49,6 +49,13 @@ struct Rig {
     meas(v_pu);
     step();
   }
+  // One step on a frame the test built or damaged itself.
+  void step_frame(const can::Frame& f) {
+    hal.rx.push_back(f);
+    step();
+  }
+  // The next measurement frame, E2E-protected with the next counter, not yet queued.
+  can::Frame meas_frame(float v_pu) { return can::avr::encode(can::avr::Measurement{v_pu}, meas_ctr++); }
   State state() const { return app->status().state; }
   std::uint8_t flags() const { return app->status().fault_flags; }
 

@@ -144,10 +144,9 @@ TEST(ControlApp, NoTimeoutWhileWaiting) {
 TEST(ControlApp, CorruptedCrcIsAnE2eFault) {
   Rig<TestPi> r;
   r.start_running();
-  can::Frame f = can::avr::encode(Measurement{1.0f}, r.meas_ctr++);
+  can::Frame f = r.meas_frame(1.0f);
   f.data[2] ^= 0x01;
-  r.hal.rx.push_back(f);
-  r.step();
+  r.step_frame(f);
   EXPECT_EQ(r.state(), State::fault);
   EXPECT_EQ(r.flags(), fault::e2e);
   EXPECT_EQ(r.app->status().bad_frames, 1u);
@@ -156,10 +155,9 @@ TEST(ControlApp, CorruptedCrcIsAnE2eFault) {
 TEST(ControlApp, WrongLengthIsAnE2eFault) {
   Rig<TestPi> r;
   r.start_running();
-  can::Frame f = can::avr::encode(Measurement{1.0f}, r.meas_ctr++);
+  can::Frame f = r.meas_frame(1.0f);
   f.dlc = 8;
-  r.hal.rx.push_back(f);
-  r.step();
+  r.step_frame(f);
   EXPECT_EQ(r.flags(), fault::e2e);
 }
 
@@ -189,12 +187,10 @@ TEST(ControlApp, RepeatedCounterIsStaleAndEndsInTimeout) {
   r.start_running();
   const can::Frame last = can::avr::encode(Measurement{1.0f}, static_cast<std::uint8_t>(r.meas_ctr - 1));
   for (int k = 0; k < 2; ++k) {
-    r.hal.rx.push_back(last);
-    r.step();
+    r.step_frame(last);
     EXPECT_EQ(r.state(), State::run);
   }
-  r.hal.rx.push_back(last);
-  r.step();
+  r.step_frame(last);
   EXPECT_EQ(r.state(), State::fault);
   EXPECT_EQ(r.flags(), fault::timeout);
   EXPECT_EQ(r.app->status().stale_frames, 3u);
@@ -208,8 +204,7 @@ TEST(ControlApp, MeasurementBeyondDbcRangeIsOutOfRange) {
   f.data[3] = 0x00;
   f.data[4] = 0xE0;
   can::e2e_protect(f, can::avr::kMeasurement, r.meas_ctr++);
-  r.hal.rx.push_back(f);
-  r.step();
+  r.step_frame(f);
   EXPECT_EQ(r.state(), State::fault);
   EXPECT_EQ(r.flags(), fault::out_of_range);
 }
@@ -303,7 +298,7 @@ TEST(ControlApp, ZeroBudgetDisablesLoopTimeCheck) {
 TEST(ControlApp, StatusReportsAllCausesOfOneFaultEpisode) {
   Rig<TestPi> r;
   r.start_running();
-  can::Frame f = can::avr::encode(Measurement{1.0f}, r.meas_ctr++);
+  can::Frame f = r.meas_frame(1.0f);
   f.data[0] ^= 0xFF;
   r.hal.rx.push_back(f);
   r.setpoint(2.9f, true);  // beyond setpoint_max_pu = 1.5
@@ -383,10 +378,9 @@ TEST(ControlApp, FaultDuringRecoveryRestartsTheCount) {
   for (int k = 0; k < 3; ++k) r.step();
   r.step_meas(1.0f);
   r.step_meas(1.0f);
-  can::Frame f = can::avr::encode(Measurement{1.0f}, r.meas_ctr++);
+  can::Frame f = r.meas_frame(1.0f);
   f.data[0] ^= 0x10;
-  r.hal.rx.push_back(f);
-  r.step();
+  r.step_frame(f);
   EXPECT_EQ(r.flags(), fault::timeout | fault::e2e);
   r.step_meas(1.0f);
   r.step_meas(1.0f);
@@ -626,16 +620,14 @@ TEST(ControlApp, FieldCommandStaysWithinLimitsUnderEveryFaultClass) {
       switch (what) {
         case Inject::timeout: for (int k = 0; k < 5; ++k) r.step(); break;
         case Inject::e2e_crc: {
-          can::Frame f = can::avr::encode(Measurement{1.0f}, r.meas_ctr++);
+          can::Frame f = r.meas_frame(1.0f);
           f.data[0] ^= 1;
-          r.hal.rx.push_back(f);
-          r.step();
+          r.step_frame(f);
         } break;
         case Inject::e2e_length: {
-          can::Frame f = can::avr::encode(Measurement{1.0f}, r.meas_ctr++);
+          can::Frame f = r.meas_frame(1.0f);
           f.dlc = 2;
-          r.hal.rx.push_back(f);
-          r.step();
+          r.step_frame(f);
         } break;
         case Inject::e2e_jump: r.meas_ctr = static_cast<std::uint8_t>(r.meas_ctr + 8); r.step_meas(1.0f); break;
         case Inject::range: r.step_meas(2.5f); break;
