@@ -1,4 +1,4 @@
-add_library(fopid_hil_can STATIC candump_log.cpp)
+add_library(fopid_hil_can STATIC candump_log.cpp recording_tool.cpp)
 target_link_libraries(fopid_hil_can PUBLIC fopid_hosted fopid_common PRIVATE fmt::fmt)
 fopid_warnings(fopid_hil_can)
 

@@ -16,6 +16,7 @@
 #include "common/hosted/command_line.hpp"
 #include "common/hosted/socketcan.hpp"
 #include "hil/can/candump_log.hpp"
+#include "hil/can/recording_tool.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"fopid-can-probe: send or record numbered CAN frames through SocketCAN"};
@@ -37,12 +38,8 @@ int main(int argc, char** argv) {
   recv->add_option("--timeout-ms", timeout_ms, "give up after this long without a frame");
   recv->add_option("--out", out_path, "log file")->required();
   if (const auto code = fopid::hosted::parse_command_line(app, argc, argv, "fopid-can-probe")) return *code;
-  std::string error;
   fopid::hosted::SocketCan sock;
-  if (!sock.open(iface, fopid::hosted::OpenOptions{.filters = {}, .timestamps = true, .blocking_send = true}, error)) {
-    std::fprintf(stderr, "fopid-can-probe: %s\n", error.c_str());
-    return 1;
-  }
+  if (!fopid::hil::open_bus("fopid-can-probe", iface, sock)) return 1;
   if (send->parsed()) {
     for (unsigned k = 0; k < count; ++k) {
       fopid::can::Frame f;
@@ -60,13 +57,8 @@ int main(int argc, char** argv) {
     }
     return 0;
   }
-  std::unique_ptr<fopid::hosted::AtomicFile> out;
-  try {
-    out = std::make_unique<fopid::hosted::AtomicFile>(out_path);
-  } catch (const fopid::hosted::FileError& e) {
-    std::fprintf(stderr, "fopid-can-probe: %s\n", e.what());
-    return 1;
-  }
+  const auto out = fopid::hil::open_log("fopid-can-probe", out_path);
+  if (!out) return 1;
   unsigned got = 0;
   while (got < count) {
     fopid::can::Frame f;

@@ -21,6 +21,7 @@
 #include "common/hosted/socketcan.hpp"
 #include "hil/can/bus_recorder.hpp"
 #include "hil/can/candump_log.hpp"
+#include "hil/can/recording_tool.hpp"
 
 namespace {
 
@@ -51,24 +52,16 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
 
-  std::string error;
   fopid::hosted::SocketCan sock;
-  if (!sock.open(iface, fopid::hosted::OpenOptions{.filters = {}, .timestamps = true, .blocking_send = true}, error)) {
-    std::fprintf(stderr, "fopid-bus-record: %s\n", error.c_str());
-    return 1;
-  }
+  if (!fopid::hil::open_bus("fopid-bus-record", iface, sock)) return 1;
+  std::string error;
   fopid::hil::BatchReader reader(sock, iface);
   // 1 KiB is above a classic CAN frame's socket-buffer footprint, so this undercounts capacity.
   const int queue_bytes = sock.enlarge_receive_queue(8 << 20);
   const double capacity_frames = std::max(16.0, queue_bytes / 1024.0);
 
-  std::unique_ptr<fopid::hosted::AtomicFile> log;
-  try {
-    log = std::make_unique<fopid::hosted::AtomicFile>(out_path);
-  } catch (const fopid::hosted::FileError& e) {
-    std::fprintf(stderr, "fopid-bus-record: %s\n", e.what());
-    return 1;
-  }
+  const auto log = fopid::hil::open_log("fopid-bus-record", out_path);
+  if (!log) return 1;
   if (!ready_path.empty()) {
     // Every frame sent from now on is queued for us: a script waits for this file instead of
     // guessing how long a loaded guest takes to start a process.

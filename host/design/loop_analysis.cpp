@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "host/design/golden_section.hpp"
+
 namespace fopid::design {
 
 namespace {
@@ -92,11 +94,20 @@ double brent_root(const std::function<double(double)>& g, double a, double b, do
   return b;
 }
 
-LoopMargins loop_margins(const FrequencyResponse& f, const LogGrid& grid) {
-  const auto w = log_grid(grid);
+namespace {
+
+// f at every frequency of the grid.
+std::vector<std::complex<double>> sampled(const FrequencyResponse& f, std::span<const double> w) {
   std::vector<std::complex<double>> fw(w.size());
   for (std::size_t i = 0; i < w.size(); ++i) fw[i] = f(w[i]);
-  return loop_margins(f, w, fw);
+  return fw;
+}
+
+}  // namespace
+
+LoopMargins loop_margins(const FrequencyResponse& f, const LogGrid& grid) {
+  const auto w = log_grid(grid);
+  return loop_margins(f, w, sampled(f, w));
 }
 
 LoopMargins loop_margins(const FrequencyResponse& f, std::span<const double> w,
@@ -145,9 +156,7 @@ LoopMargins loop_margins(const FrequencyResponse& f, std::span<const double> w,
 
 SensitivityPeak sensitivity_peak(const FrequencyResponse& loop, const LogGrid& grid) {
   const auto w = log_grid(grid);
-  std::vector<std::complex<double>> lw(w.size());
-  for (std::size_t i = 0; i < w.size(); ++i) lw[i] = loop(w[i]);
-  return sensitivity_peak(loop, w, lw);
+  return sensitivity_peak(loop, w, sampled(loop, w));
 }
 
 SensitivityPeak sensitivity_peak(const FrequencyResponse& loop, std::span<const double> w,
@@ -164,29 +173,11 @@ SensitivityPeak sensitivity_peak(const FrequencyResponse& loop, std::span<const 
   }
   if (best == 0 || best + 1 == w.size()) return {1.0 / std::sqrt(best_d), w[best]};
   const auto dist = [&loop](double u) { return std::norm(1.0 + loop(std::exp(u))); };
-  constexpr double kInvPhi = 0.6180339887498949;
-  double a = std::log(w[best - 1]), b = std::log(w[best + 1]);
-  double x1 = b - kInvPhi * (b - a), x2 = a + kInvPhi * (b - a);
-  double f1 = dist(x1), f2 = dist(x2);
   // 24 steps shrink the bracket by 0.618^24 = 1e-5 of two grid steps (2e-6 in ln w at 20 points
   // per decade); the peak value is then exact to ~1e-11 because the objective is flat there.
-  for (int i = 0; i < 24; ++i) {
-    if (f1 < f2) {
-      b = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = b - kInvPhi * (b - a);
-      f1 = dist(x1);
-    } else {
-      a = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = a + kInvPhi * (b - a);
-      f2 = dist(x2);
-    }
-  }
-  double u = f1 < f2 ? x1 : x2;
-  double d = std::min(f1, f2);
+  const GoldenSectionResult r = golden_section_min(dist, std::log(w[best - 1]), std::log(w[best + 1]), 24);
+  double u = r.x;
+  double d = r.value;
   if (best_d < d) {
     u = std::log(w[best]);
     d = best_d;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "host/design/golden_section.hpp"
+
 namespace fopid::realize {
 
 NoiseGain noise_gain_peak(const design::FrequencyResponse& c, std::span<const double> w,
@@ -32,28 +34,11 @@ NoiseGain noise_gain_peak(const design::FrequencyResponse& c, std::span<const do
   if (g_nyq > best.max_gain) return {g_nyq, nyquist};
   if (!interior) return best;
 
-  const auto gain = [&c](double u) { return std::abs(c(std::exp(u))); };
-  constexpr double kInvPhi = 0.6180339887498949;
-  double a = std::log(left), b = std::log(right);
-  double x1 = b - kInvPhi * (b - a), x2 = a + kInvPhi * (b - a);
-  double f1 = gain(x1), f2 = gain(x2);
-  for (int k = 0; k < 24; ++k) {
-    if (f1 > f2) {
-      b = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = b - kInvPhi * (b - a);
-      f1 = gain(x1);
-    } else {
-      a = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = a + kInvPhi * (b - a);
-      f2 = gain(x2);
-    }
-  }
-  const double u = f1 > f2 ? x1 : x2, g = std::max(f1, f2);
-  if (g > best.max_gain) best = {g, std::exp(u)};
+  // The peak of |C| is the minimum of -|C| (negation is exact: the same probes as a maximum search).
+  const auto minus_gain = [&c](double u) { return -std::abs(c(std::exp(u))); };
+  const design::GoldenSectionResult r = design::golden_section_min(minus_gain, std::log(left), std::log(right), 24);
+  const double g = -r.value;
+  if (g > best.max_gain) best = {g, std::exp(r.x)};
   return best;
 }
 

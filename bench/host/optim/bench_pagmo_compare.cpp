@@ -75,12 +75,11 @@ Outcome run_ours(const optim::Problem& p, const optim::Nsga2Options& o, unsigned
   return {optim::hypervolume_2d(optim::first_front_points(r.population), ref), wall};
 }
 
-Outcome run_pagmo(const optim::Problem& p, double cr, double eta_c, double m, double eta_m,
-                  unsigned seed, optim::Point2 ref) {
+// One pagmo2 run of `algo` on a population of 200: hypervolume of its final front, wall time.
+Outcome evolve(const optim::Problem& p, const pagmo::algorithm& algo, unsigned seed, optim::Point2 ref) {
   const auto t0 = std::chrono::steady_clock::now();
   pagmo::problem prob{PagmoAdapter{&p}};
   pagmo::population pop{prob, 200u, seed};
-  pagmo::algorithm algo{pagmo::nsga2(150u, cr, eta_c, m, eta_m, seed)};
   pop = algo.evolve(pop);
   const double wall = seconds_since(t0);
   std::vector<optim::Point2> pts;
@@ -90,20 +89,16 @@ Outcome run_pagmo(const optim::Problem& p, double cr, double eta_c, double m, do
   return {optim::hypervolume_2d(nondominated(pts), ref), wall};
 }
 
+Outcome run_pagmo(const optim::Problem& p, double cr, double eta_c, double m, double eta_m,
+                  unsigned seed, optim::Point2 ref) {
+  return evolve(p, pagmo::algorithm{pagmo::nsga2(150u, cr, eta_c, m, eta_m, seed)}, seed, ref);
+}
+
 // pagmo2's MOEA/D (Tchebycheff decomposition, DE operators, its defaults) at the same budget:
 // 150 generations of a population of 200.
 Outcome run_pagmo_moead(const optim::Problem& p, unsigned seed, optim::Point2 ref) {
-  const auto t0 = std::chrono::steady_clock::now();
-  pagmo::problem prob{PagmoAdapter{&p}};
-  pagmo::population pop{prob, 200u, seed};
-  pagmo::algorithm algo{pagmo::moead(150u, "grid", "tchebycheff", 20u, 1.0, 0.5, 20.0, 0.9, 2u, true, seed)};
-  pop = algo.evolve(pop);
-  const double wall = seconds_since(t0);
-  std::vector<optim::Point2> pts;
-  for (const auto& f : pop.get_f()) {
-    if (f[0] < 1e3) pts.push_back({f[0], f[1]});
-  }
-  return {optim::hypervolume_2d(nondominated(pts), ref), wall};
+  return evolve(p, pagmo::algorithm{pagmo::moead(150u, "grid", "tchebycheff", 20u, 1.0, 0.5, 20.0, 0.9, 2u, true, seed)},
+                seed, ref);
 }
 
 void report(benchmark::State& state, std::vector<Outcome> runs) {

@@ -4,9 +4,10 @@
 #include <cstdint>
 
 #include "firmware/board/cortex-m/startup.hpp"
+#include "firmware/board/cortex-m/system_vectors.hpp"
 
 namespace {
-using Vector = void (*)();
+using fopid::board::Vector;
 constexpr unsigned kExternalInterrupts = 32;
 
 struct VectorTable {
@@ -17,18 +18,7 @@ struct VectorTable {
 
 constexpr VectorTable make_table() {
   VectorTable t{&_estack, {}, {}};
-  t.system[0] = Reset_Handler;
-  t.system[1] = Default_Handler;   // NMI
-  t.system[2] = HardFault_Handler;
-  t.system[3] = MemManage_Handler;
-  t.system[4] = BusFault_Handler;
-  t.system[5] = UsageFault_Handler;
-  for (unsigned i = 6; i < 10; ++i) t.system[i] = nullptr;  // reserved
-  t.system[10] = Default_Handler;  // SVCall
-  t.system[11] = Default_Handler;  // DebugMonitor
-  t.system[12] = nullptr;          // reserved
-  t.system[13] = Default_Handler;  // PendSV
-  t.system[14] = Default_Handler;  // SysTick (counter only, interrupt never enabled)
+  fopid::board::fill_system_vectors(t.system);
   for (auto& v : t.external) v = Default_Handler;
   return t;
 }

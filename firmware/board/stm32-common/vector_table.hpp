@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "firmware/board/cortex-m/startup.hpp"
+#include "firmware/board/cortex-m/system_vectors.hpp"
 
 extern "C" {
 // Defined by the STM32 board runtime (board_runtime.cpp).
@@ -20,7 +21,7 @@ inline constexpr unsigned kIrqCan1Rx0 = 20;
 inline constexpr unsigned kIrqCan1Sce = 22;
 inline constexpr unsigned kIrqTim2 = 28;
 
-using Vector = void (*)();
+using fopid::board::Vector;
 
 // The layout the core reads at reset (ARMv7-M ARM B1.5.3): initial SP, 15 system exceptions,
 // then the external interrupts.
@@ -31,22 +32,12 @@ struct VectorTable {
   Vector external[kIrqCount];
 };
 
-// Reserved system slots (7..10, 13 of the exception numbers) stay null; every interrupt the
-// boards do not use goes to Default_Handler (treated as a fault).
+// Every interrupt the boards do not use goes to Default_Handler (treated as a fault).
 template <unsigned kIrqCount>
 constexpr VectorTable<kIrqCount> make_vector_table() {
   static_assert(kIrqCount > kIrqTim2, "the chip must have the TIM2 interrupt");
   VectorTable<kIrqCount> t{&_estack, {}, {}};
-  t.system[0] = Reset_Handler;
-  t.system[1] = Default_Handler;  // NMI
-  t.system[2] = HardFault_Handler;
-  t.system[3] = MemManage_Handler;
-  t.system[4] = BusFault_Handler;
-  t.system[5] = UsageFault_Handler;
-  t.system[10] = Default_Handler;  // SVCall
-  t.system[11] = Default_Handler;  // DebugMonitor
-  t.system[13] = Default_Handler;  // PendSV
-  t.system[14] = Default_Handler;  // SysTick
+  fopid::board::fill_system_vectors(t.system);
   for (auto& v : t.external) v = Default_Handler;
   t.external[kIrqCan1Rx0] = CAN1_RX0_IRQHandler;
   t.external[kIrqCan1Sce] = CAN1_SCE_IRQHandler;

@@ -1,0 +1,23 @@
+#include "hil/can/recording_tool.hpp"
+
+#include <cstdio>
+
+namespace fopid::hil {
+
+bool open_bus(const char* program, const std::string& iface, hosted::SocketCan& sock) {
+  std::string error;
+  if (sock.open(iface, hosted::OpenOptions{.filters = {}, .timestamps = true, .blocking_send = true}, error)) return true;
+  std::fprintf(stderr, "%s: %s\n", program, error.c_str());
+  return false;
+}
+
+std::unique_ptr<hosted::AtomicFile> open_log(const char* program, const std::string& path) {
+  try {
+    return std::make_unique<hosted::AtomicFile>(path);
+  } catch (const hosted::FileError& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    return nullptr;
+  }
+}
+
+}  // namespace fopid::hil
