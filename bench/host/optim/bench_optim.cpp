@@ -7,6 +7,7 @@
 
 #include "host/optim/nsga2.hpp"
 #include "host/optim/prng_source.hpp"
+#include "host/optim/box_problem.hpp"
 #include "host/optim/henon_source.hpp"
 #include "host/tune/tune_run.hpp"
 
@@ -15,20 +16,14 @@ namespace {
 using namespace fopid;
 
 // Two objectives, two variables, cost ~ 5 flops: what remains of a generation is the optimiser.
-class Cheap final : public optim::Problem {
+class Cheap final : public optim::BoxProblem {
  public:
-  std::size_t dimension() const override { return 5; }
-  std::size_t objective_count() const override { return 2; }
-  const std::vector<double>& lower_bounds() const override { return lo_; }
-  const std::vector<double>& upper_bounds() const override { return hi_; }
+  Cheap() : BoxProblem(std::vector<double>(5, 0.0), std::vector<double>(5, 1.0), 2) {}
   double evaluate(std::span<const double> x, std::span<double> f) const override {
     f[0] = x[0];
     f[1] = 1.0 - x[0] + (x[1] + x[2] + x[3] + x[4]) * 0.25;
     return 0.0;
   }
-
- private:
-  std::vector<double> lo_ = std::vector<double>(5, 0.0), hi_ = std::vector<double>(5, 1.0);
 };
 
 void BM_OverheadPerGeneration(benchmark::State& state) {

@@ -10,19 +10,31 @@
 
 namespace fs = std::filesystem;
 
+namespace {
+
+std::string content_of(const fs::path& f) {
+  std::ifstream in(f);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int entries_in(const fs::path& dir) {
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  return entries;
+}
+
+}  // namespace
+
 TEST(AtomicFile, ReplacesContentAndLeavesNoTemporary) {
   const fs::path dir = fs::temp_directory_path() / "fopid_atomic_test";
   fs::create_directories(dir);
   const fs::path f = dir / "out.txt";
   fopid::hosted::write_file_atomically(f, "first\n");
   fopid::hosted::write_file_atomically(f, "second\n");
-  std::ifstream in(f);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  EXPECT_EQ(ss.str(), "second\n");
-  int entries = 0;
-  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
-  EXPECT_EQ(entries, 1);
+  EXPECT_EQ(content_of(f), "second\n");
+  EXPECT_EQ(entries_in(dir), 1);
   fs::remove_all(dir);
 }
 
@@ -40,13 +52,8 @@ TEST(AtomicFile, UncommittedFileLeavesTheTargetAsItWas) {
     fopid::hosted::AtomicFile partial(f);
     partial.write("new, but never committed\n");
   }
-  std::ifstream in(f);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  EXPECT_EQ(ss.str(), "old\n");
-  int entries = 0;
-  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
-  EXPECT_EQ(entries, 1) << "the temporary is removed";
+  EXPECT_EQ(content_of(f), "old\n");
+  EXPECT_EQ(entries_in(dir), 1) << "the temporary is removed";
   fs::remove_all(dir);
 }
 
@@ -61,10 +68,7 @@ TEST(AtomicFile, PiecesWrittenThenCommittedFormTheFile) {
     EXPECT_FALSE(fs::exists(f)) << "nothing is visible before commit";
     out.commit();
   }
-  std::ifstream in(f);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  EXPECT_EQ(ss.str(), "a\nb\n");
+  EXPECT_EQ(content_of(f), "a\nb\n");
   fs::remove_all(dir);
 }
 

@@ -14,6 +14,7 @@
 #include "common/runtime/controller.hpp"
 #include "common/hosted/coeff_file.hpp"
 #include "host/design/controller.hpp"
+#include "tests/host/realize/paper_designs.hpp"
 #include "host/realize/discretize.hpp"
 
 namespace {
@@ -50,11 +51,7 @@ NoiseGain measure(const rt::Design<rt::Float32>& d) {
 }
 
 double predicted_nyquist_gain(const fd::FopidGains& gains) {
-  fd::ApproxOptions approx;
-  approx.method = fd::Approx::oustaloup;
-  approx.order = 5;
-  approx.wb_rad_s = 1e-2;
-  approx.wh_rad_s = 1e3;
+  const fd::ApproxOptions approx = fopid::realize::test::acceptance_approx();
   const auto model = fd::build_controller(gains, approx);
   // Far above the band the cascade is flat: Kd s O(s) -> Kd s O(inf); the roll-off replaces s by wr.
   const double w = 1e9;

@@ -33,6 +33,7 @@
 
 #include "host/design/closed_loop.hpp"
 #include "host/design/controller.hpp"
+#include "tests/host/realize/paper_designs.hpp"
 #include "host/design/plant.hpp"
 #include "host/design/step_response.hpp"
 #include "tests/hil/support/run_command.hpp"
@@ -53,11 +54,7 @@ struct Prediction {
 };
 
 Prediction predict(const fd::FopidGains& g) {
-  fd::ApproxOptions approx;
-  approx.method = fd::Approx::oustaloup;
-  approx.order = 5;
-  approx.wb_rad_s = 1e-2;
-  approx.wh_rad_s = 1e3;
+  const fd::ApproxOptions approx = fopid::realize::test::acceptance_approx();
   const auto model = fd::closed_loop_model(fd::build_controller(g, approx), fd::AvrPlantParams{});
   const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(model.a.rows());
   // The run's window after the step: samples at 0.1 s .. 29.999 s.

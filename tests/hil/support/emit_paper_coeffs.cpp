@@ -12,6 +12,7 @@
 #include "host/realize/emit.hpp"
 #include "host/realize/from_design.hpp"
 #include "host/realize/quantize.hpp"
+#include "tests/host/realize/paper_designs.hpp"
 
 namespace fr = fopid::realize;
 namespace fd = fopid::design;
@@ -36,12 +37,7 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(argv[1]);
   for (const auto& p : designs) {
     try {
-      fd::ApproxOptions approx;
-      approx.method = fd::Approx::oustaloup;
-      approx.order = 5;
-      approx.wb_rad_s = 1e-2;
-      approx.wh_rad_s = 1e3;
-      const auto model = fd::build_controller(p.gains, approx);
+      const auto model = fd::build_controller(p.gains, fr::test::acceptance_approx());
       const auto cont = fr::from_design(model, 0.0, 1e-3);
       fr::DiscretizeOptions o;
       o.ts_s = 1e-3;

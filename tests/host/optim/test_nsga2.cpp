@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "host/optim/box_problem.hpp"
 #include "host/optim/front.hpp"
 #include "host/optim/hypervolume.hpp"
 #include "host/optim/make_random_source.hpp"
@@ -16,35 +17,24 @@ namespace {
 
 // Minimise (x, y) on [0,1]^2 subject to x + y >= 1 (violation 1 - x - y when positive).
 // The constrained front is the segment f2 = 1 - f1; HV(1.1, 1.1) = int_0^1 (0.1 + f1) df1 + 0.11 = 0.71.
-class Segment final : public Problem {
+class Segment final : public BoxProblem {
  public:
-  std::size_t dimension() const override { return 2; }
-  std::size_t objective_count() const override { return 2; }
-  const std::vector<double>& lower_bounds() const override { return lo_; }
-  const std::vector<double>& upper_bounds() const override { return hi_; }
+  Segment() : BoxProblem({0.0, 0.0}, {1.0, 1.0}, 2) {}
   double evaluate(std::span<const double> x, std::span<double> f) const override {
     f[0] = x[0];
     f[1] = x[1];
     return std::max(0.0, 1.0 - x[0] - x[1]);
   }
-
- private:
-  std::vector<double> lo_{0.0, 0.0}, hi_{1.0, 1.0};
 };
 
-class Reversed final : public Problem {
+// Lower bound above the upper one.
+class Reversed final : public BoxProblem {
  public:
-  std::size_t dimension() const override { return 1; }
-  std::size_t objective_count() const override { return 2; }
-  const std::vector<double>& lower_bounds() const override { return lo_; }
-  const std::vector<double>& upper_bounds() const override { return hi_; }
+  Reversed() : BoxProblem({1.0}, {0.0}, 2) {}
   double evaluate(std::span<const double>, std::span<double> f) const override {
     f[0] = f[1] = 0.0;
     return 0.0;
   }
-
- private:
-  std::vector<double> lo_{1.0}, hi_{0.0};
 };
 
 Nsga2Result run(const Problem& p, Nsga2Options o, const char* rng_name, std::uint64_t seed,

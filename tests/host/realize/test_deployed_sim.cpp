@@ -110,23 +110,29 @@ TEST(DeployedSim, BadOptionsThrow) {
   EXPECT_THROW(realize::simulate_deployed(q.quantized, {}, so), design::InputError);
 }
 
+namespace {
+
+// The field and message of the simulation's error; fails the test when there is none.
+std::pair<std::string, std::string> refusal(const realize::QuantizedDesign& q, const realize::DeployedSimOptions& so) {
+  try {
+    realize::simulate_deployed(q, {}, so);
+  } catch (const design::InputError& e) {
+    return {e.field(), e.what()};
+  }
+  ADD_FAILURE() << "no error for duration " << so.duration_s << " s, delay " << so.delay_samples;
+  return {};
+}
+
+}  // namespace
+
 TEST(DeployedSim, ErrorsNameTheFieldNotAFlag) {
   const auto ev = realise(realize::test::b1().gains, realize::Realization::float32, 1e-3);
   realize::DeployedSimOptions so;
   so.duration_s = 0.0;
-  try {
-    realize::simulate_deployed(ev.quantized, {}, so);
-    ADD_FAILURE() << "no error for a zero duration";
-  } catch (const design::InputError& e) {
-    EXPECT_EQ(e.field(), "duration_s");
-    EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << "the library knows no flags: " << e.what();
-  }
+  const auto [field, message] = refusal(ev.quantized, so);
+  EXPECT_EQ(field, "duration_s");
+  EXPECT_EQ(message.find("--"), std::string::npos) << "the library knows no flags: " << message;
   so.duration_s = 1.0;
   so.delay_samples = 101;
-  try {
-    realize::simulate_deployed(ev.quantized, {}, so);
-    ADD_FAILURE() << "no error for a delay of 101 samples";
-  } catch (const design::InputError& e) {
-    EXPECT_EQ(e.field(), "delay_samples");
-  }
+  EXPECT_EQ(refusal(ev.quantized, so).first, "delay_samples");
 }

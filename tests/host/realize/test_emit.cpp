@@ -85,14 +85,26 @@ std::string flags() {
          FOPID_SOURCE_DIR;
 }
 
+// arm-none-eabi-g++ with the target's flags on the work folder's prog.cpp (bare metal, nosys).
+std::string arm_command(const Workdir& w, const std::string& target_flags) {
+  return "arm-none-eabi-g++ " + target_flags + flags() + " -I" + w.dir.string() + " " + (w.dir / "prog.cpp").string() +
+         " --specs=nosys.specs -o " + (w.dir / "prog.elf").string();
+}
+
+// Options of a header named `emitted` written by tool version "test".
+fr::EmitOptions emitted_options(fr::Realization r) {
+  fr::EmitOptions opt;
+  opt.name = "emitted";
+  opt.realization = r;
+  opt.tool_version = "test";
+  return opt;
+}
+
 }  // namespace
 
 TEST(Emit, HeaderCompilesAsCxx17AndCxx20AndReproducesTheController) {
   const Workdir w;
-  fr::EmitOptions opt;
-  opt.name = "emitted";
-  opt.realization = fr::Realization::q31;
-  opt.tool_version = "test";
+  auto opt = emitted_options(fr::Realization::q31);
   const auto its = items(fr::Realization::q31);
   w.write("emitted.h", fr::header_text(opt, its));
   w.write("prog.cpp", kProgram);
@@ -119,40 +131,27 @@ TEST(Emit, HeaderCompilesAsCxx17AndCxx20AndReproducesTheController) {
 
 TEST(Emit, Float32HeaderCompilesForCortexM) {
   const Workdir w;
-  fr::EmitOptions opt;
-  opt.name = "emitted";
-  opt.realization = fr::Realization::float32;
-  opt.tool_version = "test";
+  auto opt = emitted_options(fr::Realization::float32);
   w.write("emitted.h", fr::header_text(opt, items(fr::Realization::float32)));
   w.write("prog.cpp", kArmFloatProgram);
-  const std::string cmd = "arm-none-eabi-g++ -std=c++17 -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -Os" +
-                          flags() + " -I" + w.dir.string() + " " + (w.dir / "prog.cpp").string() +
-                          " --specs=nosys.specs -o " + (w.dir / "prog.elf").string();
+  const std::string cmd = arm_command(w, "-std=c++17 -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -Os");
   EXPECT_EQ(run(cmd), 0) << cmd;
 }
 
 TEST(Emit, Q31HeaderCompilesForCortexM3WithoutFpu) {
   const Workdir w;
-  fr::EmitOptions opt;
-  opt.name = "emitted";
-  opt.realization = fr::Realization::q31;
-  opt.tool_version = "test";
+  auto opt = emitted_options(fr::Realization::q31);
   w.write("emitted.h", fr::header_text(opt, items(fr::Realization::q31)));
   w.write("prog.cpp", kArmProgram);
   for (const char* std : {"c++17", "c++20"}) {
-    const std::string cmd = std::string("arm-none-eabi-g++ -std=") + std + " -mcpu=cortex-m3 -mthumb -Os" + flags() +
-                            " -I" + w.dir.string() + " " + (w.dir / "prog.cpp").string() +
-                            " --specs=nosys.specs -o " + (w.dir / "prog.elf").string();
+    const std::string cmd = arm_command(w, std::string("-std=") + std + " -mcpu=cortex-m3 -mthumb -Os");
     EXPECT_EQ(run(cmd), 0) << cmd;
   }
 }
 
 TEST(Emit, CorruptedTableDoesNotCompile) {
   const Workdir w;
-  fr::EmitOptions opt;
-  opt.name = "emitted";
-  opt.realization = fr::Realization::q31;
-  opt.tool_version = "test";
+  auto opt = emitted_options(fr::Realization::q31);
   std::string h = fr::header_text(opt, items(fr::Realization::q31));
   // Edit the first section's dp mantissa by one (as a stray hand edit would).
   const auto pos = h.find("{{", h.find("BranchKind::integral"));
@@ -167,10 +166,7 @@ TEST(Emit, CorruptedTableDoesNotCompile) {
 }
 
 TEST(Emit, JsonCarriesChecksumAndForceWarning) {
-  fr::EmitOptions opt;
-  opt.name = "emitted";
-  opt.realization = fr::Realization::q31;
-  opt.tool_version = "test";
+  auto opt = emitted_options(fr::Realization::q31);
   opt.warnings = {"sampled loop unstable"};
   const auto its = items(fr::Realization::q31);
   const auto j = fr::json_document(opt, its);
