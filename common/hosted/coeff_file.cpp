@@ -1,4 +1,5 @@
 #include "common/hosted/coeff_file.hpp"
+#include "common/hosted/text_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -192,11 +193,9 @@ CoeffFile parse_coeff_json(const std::string& text, const std::string& origin) {
 }
 
 CoeffFile load_coeff_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw CoeffError(path + ": cannot open the coefficient file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_coeff_json(ss.str(), path);
+  const auto text = read_text_file(path);
+  if (!text) throw CoeffError(path + ": cannot open the coefficient file");
+  return parse_coeff_json(*text, path);
 }
 
 const char* branch_kind_name(runtime::BranchKind kind) {

@@ -1,4 +1,5 @@
 #include "common/hosted/plant_json.hpp"
+#include "common/hosted/text_file.hpp"
 
 #include <array>
 #include <fstream>
@@ -53,13 +54,11 @@ AvrPlantParams plant_from_json(const json& j, const AvrPlantParams& base, const 
 AvrPlantParams plant_from_json(const json& j, const std::string& where) { return plant_from_json(j, AvrPlantParams{}, where); }
 
 AvrPlantParams load_plant(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("cannot read plant file '" + file.string() + "'");
-  std::stringstream buf;
-  buf << in.rdbuf();
+  const auto text = read_text_file(file);
+  if (!text) throw InputError("cannot read plant file '" + file.string() + "'");
   json j;
   try {
-    j = json::parse(buf.str());
+    j = json::parse(*text);
   } catch (const json::parse_error& e) {
     throw InputError("plant file '" + file.string() + "' is not valid JSON: " + e.what());
   }

@@ -10,6 +10,7 @@
 
 #include "common/hosted/atomic_file.hpp"
 #include "common/hosted/quoting.hpp"
+#include "common/hosted/text_file.hpp"
 #include "hil/runner/run_report.hpp"
 #include "hil/runner/step_plot.hpp"
 
@@ -19,12 +20,7 @@ namespace fopid::hil {
 
 namespace {
 
-std::string read_all(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string read_all(const std::string& path) { return hosted::read_text_file(path).value_or(""); }
 
 }  // namespace
 

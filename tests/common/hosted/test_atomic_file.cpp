@@ -1,4 +1,5 @@
 #include "common/hosted/atomic_file.hpp"
+#include "common/hosted/text_file.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -12,12 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string content_of(const fs::path& f) {
-  std::ifstream in(f);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string content_of(const fs::path& f) { return fopid::hosted::read_text_file(f).value_or(""); }
 
 int entries_in(const fs::path& dir) {
   int entries = 0;

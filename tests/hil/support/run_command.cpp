@@ -1,5 +1,7 @@
 #include "tests/hil/support/run_command.hpp"
 
+#include "common/hosted/text_file.hpp"
+
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -9,12 +11,7 @@
 
 namespace fopid::hil::test {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string read_text(const std::string& path) { return hosted::read_text_file(path).value_or(""); }
 
 void write_text(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "common/hosted/text_file.hpp"
+
 namespace fopid::test {
 
 namespace fs = std::filesystem;
@@ -21,12 +23,7 @@ struct CliRun {
   std::string out, err;
 };
 
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+inline std::string slurp(const std::filesystem::path& p) { return hosted::read_text_file(p).value_or(""); }
 
 // One scratch folder per test process (CTest runs each test in its own process).
 inline std::filesystem::path scratch() {

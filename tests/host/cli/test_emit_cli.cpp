@@ -39,7 +39,7 @@ CliRun emit_picked(const fs::path& front, const std::string& picks, const std::s
              name + " --out " + out.string());
 }
 
-double picked_kp(const fs::path& json, int design) {
+double picked_kp(const fs::path& json, std::size_t design) {
   const auto j = nlohmann::json::parse(slurp(json));
   return j["designs"][design]["design"]["gains"]["kp"].get<double>();
 }

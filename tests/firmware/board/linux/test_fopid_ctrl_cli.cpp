@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "common/hosted/text_file.hpp"
 #include "tests/common/hosted/coeff_fixture.hpp"
 #include "tests/common/hosted/kernel_can.hpp"
 
@@ -27,12 +28,7 @@ struct CliRun {
   std::string err;
 };
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const std::string& path) { return fopid::hosted::read_text_file(path).value_or(""); }
 
 CliRun run(const std::string& args) {
   const std::string bin = std::string(FOPID_BINARY_DIR) + "/bin/fopid-ctrl";
