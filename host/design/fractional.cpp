@@ -1,4 +1,5 @@
 #include "host/design/fractional.hpp"
+#include "host/design/enum_names.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
@@ -124,21 +125,14 @@ void validate(const ApproxOptions& o) {
   }
 }
 
-const char* to_string(Approx method) {
-  switch (method) {
-    case Approx::exact: return "exact";
-    case Approx::oustaloup: return "oustaloup";
-    case Approx::refined: return "refined";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumNames<Approx, 3> kApproxNames{{{{Approx::exact, "exact"}, {Approx::oustaloup, "oustaloup"},
+                                              {Approx::refined, "refined"}}}};
+}  // namespace
 
-Approx approx_from_string(const std::string& name) {
-  if (name == "exact") return Approx::exact;
-  if (name == "oustaloup") return Approx::oustaloup;
-  if (name == "refined") return Approx::refined;
-  throw InputError(fmt::format("unknown approximation '{}' (exact, oustaloup, refined)", name));
-}
+const char* to_string(Approx method) { return kApproxNames.name(method); }
+
+Approx approx_from_string(const std::string& name) { return kApproxNames.parse(name, "approx"); }
 
 std::string describe(const ApproxOptions& o) {
   const char* split = o.split_integer ? "integer part split off (s^a = s^n s^f, 0 <= f < 1)"

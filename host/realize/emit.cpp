@@ -10,6 +10,7 @@
 #include "common/hosted/coeff_file.hpp"
 #include "common/hosted/coeff_file_writer.hpp"
 #include "common/runtime/table.hpp"
+#include "host/design/enum_names.hpp"
 #include "host/design/input_error.hpp"
 
 namespace fopid::realize {
@@ -34,14 +35,12 @@ std::string i32_literal(std::int32_t v) {
   return std::to_string(v);
 }
 
-const char* realization_type(Realization r) {
-  switch (r) {
-    case Realization::float32: return "::fopid::runtime::Float32";
-    case Realization::q31: return "::fopid::runtime::Q31";
-    case Realization::float64: return "::fopid::runtime::Float64";
-  }
-  return "?";
-}
+// The runtime's type of each realisation, as the header names it.
+constexpr design::EnumNames<Realization, 3> kRuntimeTypes{{{{Realization::float32, "::fopid::runtime::Float32"},
+                                                            {Realization::q31, "::fopid::runtime::Q31"},
+                                                            {Realization::float64, "::fopid::runtime::Float64"}}}};
+
+const char* realization_type(Realization r) { return kRuntimeTypes.name(r); }
 
 std::string escape_c(const std::string& s) {
   std::string o;

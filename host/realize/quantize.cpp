@@ -1,25 +1,19 @@
 #include "host/realize/quantize.hpp"
 
 #include <cmath>
+#include "host/design/enum_names.hpp"
 #include "host/design/input_error.hpp"
 
 namespace fopid::realize {
 
-const char* to_string(Realization r) {
-  switch (r) {
-    case Realization::float32: return "float32";
-    case Realization::q31: return "q31";
-    case Realization::float64: return "float64";
-  }
-  return "?";
-}
+namespace {
+constexpr design::EnumNames<Realization, 3> kRealizationNames{
+    {{{Realization::float32, "float32"}, {Realization::q31, "q31"}, {Realization::float64, "float64"}}}};
+}  // namespace
 
-Realization parse_realization(const std::string& s) {
-  if (s == "float32") return Realization::float32;
-  if (s == "q31") return Realization::q31;
-  if (s == "float64") return Realization::float64;
-  throw design::InputError("realization", "unknown `realization` '" + s + "' (expected float32, q31 or float64)");
-}
+const char* to_string(Realization r) { return kRealizationNames.name(r); }
+
+Realization parse_realization(const std::string& s) { return kRealizationNames.parse(s, "realization"); }
 
 Mantissa to_mantissa(double x, int e_min, int e_max) {
   if (!std::isfinite(x)) throw design::InputError("coefficient is not finite");

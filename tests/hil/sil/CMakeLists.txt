@@ -13,6 +13,22 @@ set(_scen "${FOPID_SOURCE_ROOT}/hil/scenarios")
 file(GLOB _fault_scenarios "${_scen}/faults/*.json")
 list(SORT _fault_scenarios)
 
+# fopid_add_sil_gtest(NAME FIXTURE sources... LIBS libs... [TIMEOUT S]): checks on the outputs of
+# the run that sets up FIXTURE, found under FOPID_SIL_DIR.
+function(fopid_add_sil_gtest name fixture)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "LIBS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  fopid_warnings(${name})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE FOPID_SOURCE_DIR="${FOPID_SOURCE_ROOT}"
+    FOPID_BINARY_DIR="${CMAKE_BINARY_DIR}" FOPID_SIL_DIR="${_sil}")
+  set(_properties LABELS sil FIXTURES_REQUIRED ${fixture} DISCOVERY_TIMEOUT 60)
+  if(ARG_TIMEOUT)
+    list(APPEND _properties TIMEOUT ${ARG_TIMEOUT})
+  endif()
+  gtest_discover_tests(${name} PROPERTIES ${_properties})
+endfunction()
+
 add_test(NAME sil_emit_coefficients COMMAND fopid_test_emit_coeffs "${_sil}/coeffs")
 set_tests_properties(sil_emit_coefficients PROPERTIES LABELS sil FIXTURES_SETUP sil_coeffs)
 
@@ -24,13 +40,7 @@ set_tests_properties(sil_scenarios_over_vcan PROPERTIES LABELS sil TIMEOUT 900
   FIXTURES_REQUIRED sil_coeffs FIXTURES_SETUP sil_results)
 add_dependencies(fopid_test_emit_coeffs fopid-ctrl fopid-hil-run fopid-hil-plant)
 
-add_executable(test_sil_results test_sil_results.cpp)
-fopid_warnings(test_sil_results)
-target_link_libraries(test_sil_results PRIVATE GTest::gtest_main fopid_hil_runner fopid_hil_test_support)
-target_compile_definitions(test_sil_results PRIVATE FOPID_SOURCE_DIR="${FOPID_SOURCE_ROOT}"
-  FOPID_BINARY_DIR="${CMAKE_BINARY_DIR}" FOPID_SIL_DIR="${_sil}")
-gtest_discover_tests(test_sil_results PROPERTIES LABELS sil FIXTURES_REQUIRED sil_results
-  DISCOVERY_TIMEOUT 60)
+fopid_add_sil_gtest(test_sil_results sil_results test_sil_results.cpp LIBS fopid_hil_runner fopid_hil_test_support)
 
 # Determinism: three of those scenarios again, in a second sandbox boot, must give the same bytes.
 add_test(NAME sil_repeat_over_vcan
@@ -48,40 +58,20 @@ add_test(NAME sil_repeat_qemu_over_vcan
           "${_scen}/b1_step.json" "${_scen}/faults/loss.json" "${_scen}/faults/bad_crc.json")
 set_tests_properties(sil_repeat_qemu_over_vcan PROPERTIES LABELS sil TIMEOUT 600
   FIXTURES_REQUIRED "sil_coeffs;sil_results;sil_repeat" FIXTURES_SETUP sil_repeat_qemu)
-add_executable(test_sil_determinism test_sil_determinism.cpp)
-fopid_warnings(test_sil_determinism)
-target_link_libraries(test_sil_determinism PRIVATE GTest::gtest_main fopid_hil_runner fopid_hil_test_support
-  nlohmann_json::nlohmann_json)
-target_compile_definitions(test_sil_determinism PRIVATE FOPID_SIL_DIR="${_sil}")
-gtest_discover_tests(test_sil_determinism PROPERTIES LABELS sil FIXTURES_REQUIRED sil_repeat_qemu
-  DISCOVERY_TIMEOUT 60)
+fopid_add_sil_gtest(test_sil_determinism sil_repeat_qemu test_sil_determinism.cpp
+  LIBS fopid_hil_runner fopid_hil_test_support nlohmann_json::nlohmann_json)
 
 # The same runs against the design core's in-process simulation (fopid-tune simulate).
-add_executable(test_sil_vs_design_core test_sil_vs_design_core.cpp)
-fopid_warnings(test_sil_vs_design_core)
-target_link_libraries(test_sil_vs_design_core PRIVATE GTest::gtest_main fopid_hil_test_support nlohmann_json::nlohmann_json)
-target_compile_definitions(test_sil_vs_design_core PRIVATE FOPID_SOURCE_DIR="${FOPID_SOURCE_ROOT}"
-  FOPID_BINARY_DIR="${CMAKE_BINARY_DIR}" FOPID_SIL_DIR="${_sil}")
+fopid_add_sil_gtest(test_sil_vs_design_core sil_results test_sil_vs_design_core.cpp
+  LIBS fopid_hil_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_sil_vs_design_core fopid-tune)
-gtest_discover_tests(test_sil_vs_design_core PROPERTIES LABELS sil FIXTURES_REQUIRED sil_results
-  DISCOVERY_TIMEOUT 60)
 
 # One LSB of the measured voltage against the command: the DBC scaling must not let the FOPID
 # derivative (high-frequency gain near 1e5) turn quantisation into chatter.
-add_executable(test_quantisation_noise test_quantisation_noise.cpp)
-fopid_warnings(test_quantisation_noise)
-target_link_libraries(test_quantisation_noise PRIVATE GTest::gtest_main fopid_hil_runner fopid_realize)
-target_compile_definitions(test_quantisation_noise PRIVATE FOPID_SIL_DIR="${_sil}")
-gtest_discover_tests(test_quantisation_noise PROPERTIES LABELS sil FIXTURES_REQUIRED sil_coeffs
-  DISCOVERY_TIMEOUT 60)
+fopid_add_sil_gtest(test_quantisation_noise sil_coeffs test_quantisation_noise.cpp LIBS fopid_hil_runner fopid_realize)
 
 # Step metrics of the derivative-on-measurement runs against the design core's continuous loop.
-add_executable(test_sil_prediction test_sil_prediction.cpp)
-fopid_warnings(test_sil_prediction)
-target_link_libraries(test_sil_prediction PRIVATE GTest::gtest_main fopid_design fopid_hil_test_support)
-target_compile_definitions(test_sil_prediction PRIVATE FOPID_SIL_DIR="${_sil}")
-gtest_discover_tests(test_sil_prediction PROPERTIES LABELS sil FIXTURES_REQUIRED sil_results
-  DISCOVERY_TIMEOUT 60)
+fopid_add_sil_gtest(test_sil_prediction sil_results test_sil_prediction.cpp LIBS fopid_design fopid_hil_test_support)
 
 # Robustness study (paper Table 2 pair D1/D2 at loop-gain x1, 3, 5, 8, 12, 17) over vcan, its
 # table and plots (fopid-hil-study), and the checks on them.
@@ -98,19 +88,9 @@ set_tests_properties(sil_robustness_table PROPERTIES LABELS sil FIXTURES_REQUIRE
   FIXTURES_SETUP sil_robustness)
 add_dependencies(fopid_test_emit_coeffs fopid-hil-study)
 
-add_executable(test_sil_robustness test_sil_robustness.cpp)
-fopid_warnings(test_sil_robustness)
-target_link_libraries(test_sil_robustness PRIVATE GTest::gtest_main fopid_hil_runner fopid_hil_test_support)
-target_compile_definitions(test_sil_robustness PRIVATE FOPID_SOURCE_DIR="${FOPID_SOURCE_ROOT}"
-  FOPID_SIL_DIR="${_sil}")
-gtest_discover_tests(test_sil_robustness PROPERTIES LABELS sil FIXTURES_REQUIRED sil_robustness
-  DISCOVERY_TIMEOUT 60)
+fopid_add_sil_gtest(test_sil_robustness sil_robustness test_sil_robustness.cpp LIBS fopid_hil_runner fopid_hil_test_support)
 
 # cansend / canplayer / candump -L against fopid-ctrl in its own sandbox.
-add_executable(test_sil_interop test_sil_interop.cpp)
-fopid_warnings(test_sil_interop)
-target_link_libraries(test_sil_interop PRIVATE GTest::gtest_main fopid_hil_runner fopid_hil_test_support)
-target_compile_definitions(test_sil_interop PRIVATE FOPID_BINARY_DIR="${CMAKE_BINARY_DIR}" FOPID_SIL_DIR="${_sil}")
-add_dependencies(test_sil_interop fopid-ctrl)
-gtest_discover_tests(test_sil_interop PROPERTIES LABELS sil FIXTURES_REQUIRED sil_coeffs DISCOVERY_TIMEOUT 60
+fopid_add_sil_gtest(test_sil_interop sil_coeffs test_sil_interop.cpp LIBS fopid_hil_runner fopid_hil_test_support
   TIMEOUT 300)
+add_dependencies(test_sil_interop fopid-ctrl)

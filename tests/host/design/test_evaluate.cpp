@@ -36,26 +36,25 @@ fd::EvalOptions oustaloup_options(double wb, double wh) {
   return o;
 }
 
-}  // namespace
-
-TEST(Table1, PidRowsWithinPointOnePercentAndPointZeroFiveDegree) {
-  for (const Row& r : kPid) {
+// Each row with the default (exact) evaluation: crossover within a relative tolerance, phase
+// margin within an absolute one, a stable loop, decided by the expected stability test.
+template <std::size_t N>
+void expect_table_rows(const Row (&rows)[N], double wgc_rel_tol, double pm_tol_deg, const char* stability_method) {
+  for (const Row& r : rows) {
     const fd::EvalReport e = fd::evaluate(r.g, fd::AvrPlantParams{}, {});
-    EXPECT_NEAR(e.wgc_rad_s, r.j1_rad_s, 1e-3 * r.j1_rad_s) << r.id;
-    EXPECT_NEAR(e.pm_deg, r.j2_deg, 0.05) << r.id;
+    EXPECT_NEAR(e.wgc_rad_s, r.j1_rad_s, wgc_rel_tol * r.j1_rad_s) << r.id;
+    EXPECT_NEAR(e.pm_deg, r.j2_deg, pm_tol_deg) << r.id;
     EXPECT_TRUE(e.closed_loop_stable) << r.id;
-    EXPECT_EQ(e.stability_method, "eigenvalues");
+    EXPECT_EQ(e.stability_method, stability_method);
   }
 }
 
+}  // namespace
+
+TEST(Table1, PidRowsWithinPointOnePercentAndPointZeroFiveDegree) { expect_table_rows(kPid, 1e-3, 0.05, "eigenvalues"); }
+
 TEST(Table1, FopidRowsExactWithinOnePercentAndOneDegree) {
-  for (const Row& r : kFopid) {
-    const fd::EvalReport e = fd::evaluate(r.g, fd::AvrPlantParams{}, {});
-    EXPECT_NEAR(e.wgc_rad_s, r.j1_rad_s, 1e-2 * r.j1_rad_s) << r.id;
-    EXPECT_NEAR(e.pm_deg, r.j2_deg, 1.0) << r.id;
-    EXPECT_TRUE(e.closed_loop_stable) << r.id;
-    EXPECT_EQ(e.stability_method, "argument-principle");
-  }
+  expect_table_rows(kFopid, 1e-2, 1.0, "argument-principle");
 }
 
 TEST(Table1, B1AndC1WithThePaperOustaloupBand) {

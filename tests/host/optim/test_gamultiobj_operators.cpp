@@ -32,17 +32,28 @@ bool differs_in_at_most_one_gene(const Population& parents, std::span<const doub
   return false;
 }
 
+// Children of random parents in [0, 1]^dim from the gamultiobj operators at `generation` of
+// `generations`, with the given crossover fraction.
+struct Brood {
+  Population parents;
+  Population kids;
+};
+Brood breed(std::uint64_t seed, std::size_t n_parents, std::size_t dim, double crossover_fraction, std::size_t n_kids,
+            std::size_t generation, std::size_t generations) {
+  fopid::optim::PrngSource rng(seed);
+  Brood b{random_parents(rng, n_parents, dim), Population(n_kids, dim, 2)};
+  const std::vector<double> lo(dim, 0.0), hi(dim, 1.0);
+  GamultiobjParams params;
+  params.crossover_fraction = crossover_fraction;
+  fopid::optim::gamultiobj_offspring(b.parents, lo, hi, params, generation, generations, rng, b.kids);
+  return b;
+}
+
 }  // namespace
 
 TEST(Gamultiobj, CrossoverAndMutationCountsAndShapes) {
-  fopid::optim::PrngSource rng(9);
   const std::size_t dim = 5;
-  auto parents = random_parents(rng, 40, dim);
-  const std::vector<double> lo(dim, 0.0), hi(dim, 1.0);
-  GamultiobjParams params;
-  params.crossover_fraction = 0.6;
-  Population kids(30, dim, 2);
-  fopid::optim::gamultiobj_offspring(parents, lo, hi, params, 1, 10, rng, kids);
+  const auto [parents, kids] = breed(9, 40, dim, 0.6, 30, 1, 10);
   // round(0.6 * 30) = 18 crossover children, then 12 mutation children.
   for (std::size_t c = 0; c < 30; ++c) {
     for (std::size_t j = 0; j < dim; ++j) {
@@ -59,14 +70,8 @@ TEST(Gamultiobj, CrossoverAndMutationCountsAndShapes) {
 }
 
 TEST(Gamultiobj, MutationScaleShrinksToZeroAtTheLastGeneration) {
-  fopid::optim::PrngSource rng(4);
   const std::size_t dim = 3;
-  auto parents = random_parents(rng, 20, dim);
-  const std::vector<double> lo(dim, 0.0), hi(dim, 1.0);
-  GamultiobjParams params;
-  params.crossover_fraction = 0.0;
-  Population kids(20, dim, 2);
-  fopid::optim::gamultiobj_offspring(parents, lo, hi, params, 10, 10, rng, kids);
+  const auto [parents, kids] = breed(4, 20, dim, 0.0, 20, 10, 10);
   for (std::size_t c = 0; c < 20; ++c) {
     bool equals_a_parent = false;
     for (std::size_t i = 0; i < parents.size(); ++i) {
