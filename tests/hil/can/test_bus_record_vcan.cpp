@@ -14,6 +14,7 @@ namespace {
 using fopid::hil::test::fresh_results_dir;
 using fopid::hil::test::read_text;
 using fopid::hil::test::run_command;
+using fopid::hil::test::run_sandboxed;
 using fopid::hil::test::write_text;
 
 const std::string kBin = std::string(FOPID_BINARY_DIR) + "/bin";
@@ -32,7 +33,7 @@ TEST(BusRecordVcan, BackToBackBurstIsRecordedCompleteAndInOrder) {
              "kill -TERM $rec\n"
              "wait $rec\n"
              "echo \"rc=$?\"\n");
-  const auto r = run_command("'" + kBin + "/fopid-vcan-sandbox' --results '" + dir + "' '" + dir + "/script.sh'", dir);
+  const auto r = run_sandboxed(kBin + "/fopid-vcan-sandbox", dir);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("rc=0"), std::string::npos) << r.out << read_text(dir + "/record.err");
 

@@ -21,6 +21,7 @@ using fopid::hil::LoggedFrame;
 using fopid::hil::test::fresh_results_dir;
 using fopid::hil::test::read_text;
 using fopid::hil::test::run_command;
+using fopid::hil::test::run_sandboxed;
 using fopid::hil::test::write_text;
 
 const std::string kBin = std::string(FOPID_BINARY_DIR) + "/bin";
@@ -80,7 +81,7 @@ TEST(VcanSandbox, CandumpRecordsFramesFromCanUtilsAndFromOwnSocketCode) {
       "wait $dump || true\n"
       "echo \"iface=$FOPID_CAN_IFACE sandbox=$FOPID_SANDBOX\"\n";
   write_text(dir + "/script.sh", script);
-  const auto r = run_command("'" + kSandbox + "' --results '" + dir + "' '" + dir + "/script.sh'", dir);
+  const auto r = run_sandboxed(kSandbox, dir);
   ASSERT_EQ(r.exit_code, 0) << "stdout:\n" << r.out << "\nstderr:\n" << r.err;
   EXPECT_NE(r.out.find("iface="), std::string::npos) << r.out;
 
@@ -127,7 +128,7 @@ TEST(VcanSandbox, ScriptExitCodeAndOutputComeBack) {
              "ip link show \"$FOPID_CAN_IFACE\" | grep -q 'link/can' || exit 3\n"
              "ip link show \"$FOPID_CAN_IFACE\" | grep -q '[<,]UP[,>]' || exit 4\n"
              "echo to-stdout; echo to-stderr >&2; exit 7\n");
-  const auto r = run_command("'" + kSandbox + "' --results '" + dir + "' '" + dir + "/script.sh'", dir);
+  const auto r = run_sandboxed(kSandbox, dir);
   EXPECT_EQ(r.exit_code, 7) << r.err;
   EXPECT_EQ(r.out, "to-stdout\n");
   EXPECT_NE(r.err.find("to-stderr"), std::string::npos);
@@ -137,9 +138,7 @@ TEST(VcanSandbox, KernelThatDoesNotBootIsAClearFailure) {
   const std::string dir = fresh_results_dir("sandbox_noboot");
   write_text(dir + "/script.sh", "exit 0\n");
   // /bin/false stands in for a UML kernel that dies at once.
-  const auto r = run_command("FOPID_UML_KERNEL=/bin/false '" + kSandbox + "' --mode uml --results '" + dir +
-                                 "' '" + dir + "/script.sh'",
-                             dir);
+  const auto r = run_sandboxed(kSandbox, dir, "--mode uml", "FOPID_UML_KERNEL=/bin/false");
   EXPECT_EQ(r.exit_code, 92);
   EXPECT_NE(r.err.find("UML guest did not boot"), std::string::npos) << r.err;
 }
@@ -183,8 +182,7 @@ TEST(VcanSandbox, XsaveProbeReportsTheEnabledStateSize) {
 TEST(VcanSandbox, AutoPassesOverUmlWhenTheProbeSaysItWouldPanic) {
   const std::string dir = fresh_results_dir("sandbox_auto_xsave");
   write_text(dir + "/script.sh", "echo \"sandbox=$FOPID_SANDBOX\"\n");
-  const auto r = run_command(
-      "FOPID_UML_XSAVE_LIMIT=0 '" + kSandbox + "' --mode auto --results '" + dir + "' '" + dir + "/script.sh'", dir);
+  const auto r = run_sandboxed(kSandbox, dir, "--mode auto", "FOPID_UML_XSAVE_LIMIT=0");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto env = read_env(dir + "/sandbox/timing.env");
   if (env.at("backend") == "host") {
@@ -207,9 +205,7 @@ TEST(VcanSandbox, AutoPassesOverUmlWhenTheProbeSaysItWouldPanic) {
 TEST(VcanSandbox, NoWorkingBackendFailsWith91AndOneLinePerBackend) {
   const std::string dir = fresh_results_dir("sandbox_none");
   write_text(dir + "/script.sh", "exit 0\n");
-  const auto r = run_command("FOPID_UML_KERNEL=/nonexistent/linux.uml FOPID_QEMU=/nonexistent/qemu-system-x86_64 '" +
-                                 kSandbox + "' --mode auto --results '" + dir + "' '" + dir + "/script.sh'",
-                             dir);
+  const auto r = run_sandboxed(kSandbox, dir, "--mode auto", "FOPID_UML_KERNEL=/nonexistent/linux.uml FOPID_QEMU=/nonexistent/qemu-system-x86_64");
   if (r.exit_code == 0) {
     EXPECT_EQ(read_env(dir + "/sandbox/timing.env").at("backend"), "host");  // a kernel with vcan
     return;
@@ -230,7 +226,7 @@ TEST(VcanSandboxQemu, RunsTheScriptWithVcanAndReportsBackend) {
              "ip link show \"$FOPID_CAN_IFACE\" | grep -q '[<,]UP[,>]' || exit 4\n"
              "echo \"$FOPID_SANDBOX $FOPID_CAN_IFACE\" > \"$FOPID_RESULTS_DIR/seen.txt\"\n"
              "echo to-stdout; echo to-stderr >&2; exit 7\n");
-  const auto r = run_command("'" + kSandbox + "' --mode qemu --results '" + dir + "' '" + dir + "/script.sh'", dir);
+  const auto r = run_sandboxed(kSandbox, dir, "--mode qemu");
   EXPECT_EQ(r.exit_code, 7) << r.err;
   EXPECT_EQ(r.out, "to-stdout\n");
   EXPECT_NE(r.err.find("to-stderr"), std::string::npos);
@@ -268,9 +264,7 @@ TEST(VcanSandboxQemu, KernelThatDoesNotBootIsAClearFailure) {
   const std::string dir = fresh_results_dir("sandbox_qemu_noboot");
   write_text(dir + "/script.sh", "exit 0\n");
   const std::string k = fake_kernel_dir(dir, "vmlinux", "not a kernel\n");
-  const auto r = run_command("FOPID_QEMU_KERNEL_DIR='" + k + "' '" + kSandbox + "' --mode qemu --timeout 60 --results '" +
-                                 dir + "' '" + dir + "/script.sh'",
-                             dir);
+  const auto r = run_sandboxed(kSandbox, dir, "--mode qemu --timeout 60", "FOPID_QEMU_KERNEL_DIR='" + k + "'");
   EXPECT_EQ(r.exit_code, 92) << r.err;
   EXPECT_NE(r.err.find("QEMU guest did not boot"), std::string::npos) << r.err;
 }
@@ -279,9 +273,7 @@ TEST(VcanSandboxQemu, ModuleTheGuestKernelRejectsIsAClearFailure) {
   const std::string dir = fresh_results_dir("sandbox_qemu_badmodule");
   write_text(dir + "/script.sh", "exit 0\n");
   const std::string k = fake_kernel_dir(dir, "can/vcan.ko", "not a kernel module\n");
-  const auto r = run_command("FOPID_QEMU_KERNEL_DIR='" + k + "' '" + kSandbox + "' --mode qemu --results '" + dir +
-                                 "' '" + dir + "/script.sh'",
-                             dir);
+  const auto r = run_sandboxed(kSandbox, dir, "--mode qemu", "FOPID_QEMU_KERNEL_DIR='" + k + "'");
   EXPECT_EQ(r.exit_code, 93) << r.err;
   EXPECT_NE(r.err.find("vcan could not be provisioned in the QEMU guest"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("vcan.ko"), std::string::npos) << r.err;
@@ -290,9 +282,7 @@ TEST(VcanSandboxQemu, ModuleTheGuestKernelRejectsIsAClearFailure) {
 TEST(VcanSandboxQemu, UnpreparedGuestKernelIsAClearFailure) {
   const std::string dir = fresh_results_dir("sandbox_qemu_nokernel");
   write_text(dir + "/script.sh", "exit 0\n");
-  const auto r = run_command("FOPID_QEMU_KERNEL_DIR='" + dir + "/none' '" + kSandbox + "' --mode qemu --results '" + dir +
-                                 "' '" + dir + "/script.sh'",
-                             dir);
+  const auto r = run_sandboxed(kSandbox, dir, "--mode qemu", "FOPID_QEMU_KERNEL_DIR='" + dir + "/none'");
   EXPECT_EQ(r.exit_code, 91) << r.err;
   EXPECT_NE(r.err.find("qemu: the guest kernel is not prepared"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("fopid-guest-kernel install"), std::string::npos) << r.err;
@@ -312,9 +302,7 @@ TEST(VcanSandbox, UmlModuleTheGuestKernelRejectsIsAClearFailure) {
     std::filesystem::copy_file(real / m, fake / m);
   }
   write_text((fake / "drivers/net/can/vcan.ko").string(), "not a kernel module\n");
-  const auto r = run_command("FOPID_UML_MODULES='" + dir + "/modules' '" + kSandbox + "' --mode uml --results '" + dir +
-                                 "' '" + dir + "/script.sh'",
-                             dir);
+  const auto r = run_sandboxed(kSandbox, dir, "--mode uml", "FOPID_UML_MODULES='" + dir + "/modules'");
   if (run_command("'" + kBin + "/fopid-xsave-probe'", kBin).exit_code == 1) {
     // On this CPU UML 6.1 panics before any module loads: the defined outcome is exit 92, after
     // a warning that names the cause.
@@ -330,9 +318,7 @@ TEST(VcanSandbox, UmlModuleTheGuestKernelRejectsIsAClearFailure) {
 TEST(VcanSandbox, MissingUmlKernelIsAClearFailure) {
   const std::string dir = fresh_results_dir("sandbox_nokernel");
   write_text(dir + "/script.sh", "exit 0\n");
-  const auto r = run_command("FOPID_UML_KERNEL=/nonexistent/linux.uml '" + kSandbox + "' --mode uml --results '" +
-                                 dir + "' '" + dir + "/script.sh'",
-                             dir);
+  const auto r = run_sandboxed(kSandbox, dir, "--mode uml", "FOPID_UML_KERNEL=/nonexistent/linux.uml");
   EXPECT_EQ(r.exit_code, 91);
   EXPECT_NE(r.err.find("user-mode-linux"), std::string::npos) << r.err;
 }

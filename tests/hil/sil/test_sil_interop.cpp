@@ -23,6 +23,7 @@ namespace avr = fopid::can::avr;
 using fopid::hil::test::fresh_results_dir;
 using fopid::hil::test::read_text;
 using fopid::hil::test::run_command;
+using fopid::hil::test::run_sandboxed;
 using fopid::hil::test::write_text;
 
 const std::string kBin = std::string(FOPID_BINARY_DIR) + "/bin";
@@ -83,7 +84,7 @@ TEST(SilInterop, CansendCanplayerAndCandumpDriveTheController) {
       "wait $dump || true\n"
       "kill -INT $ctrl; wait $ctrl; echo $? > ctrl.rc\n";
   write_text(dir + "/script.sh", script);
-  const auto r = run_command("'" + kBin + "/fopid-vcan-sandbox' --results '" + dir + "' '" + dir + "/script.sh'", dir);
+  const auto r = run_sandboxed(kBin + "/fopid-vcan-sandbox", dir);
   ASSERT_EQ(r.exit_code, 0) << "stdout:\n" << r.out << "\nstderr:\n" << r.err;
   EXPECT_EQ(read_text(dir + "/ctrl.rc"), "0\n") << read_text(dir + "/ctrl.log");
 

@@ -30,6 +30,13 @@ CommandResult run_command(const std::string& command, const std::string& scratch
   return r;
 }
 
+CommandResult run_sandboxed(const std::string& sandbox, const std::string& dir, const std::string& options,
+                            const std::string& env) {
+  const std::string command = (env.empty() ? "" : env + " ") + "'" + sandbox + "'" + (options.empty() ? "" : " " + options) +
+                              " --results '" + dir + "' '" + dir + "/script.sh'";
+  return run_command(command, dir);
+}
+
 std::string fresh_results_dir(const std::string& name) {
   const std::filesystem::path dir = std::filesystem::path(FOPID_BINARY_DIR) / "test-results" / "hil" / name;
   std::filesystem::remove_all(dir);

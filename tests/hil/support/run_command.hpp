@@ -16,6 +16,11 @@ CommandResult run_command(const std::string& command, const std::string& scratch
 std::string read_text(const std::string& path);
 void write_text(const std::string& path, const std::string& text);
 
+// fopid-vcan-sandbox (at `sandbox`) on DIR/script.sh with its results in DIR: `options` go after
+// the program (--mode qemu), `env` before it (FOPID_QEMU_KERNEL_DIR='...').
+CommandResult run_sandboxed(const std::string& sandbox, const std::string& dir, const std::string& options = "",
+                            const std::string& env = "");
+
 // A fresh, empty directory under the build tree for one test's results.
 std::string fresh_results_dir(const std::string& name);
 
