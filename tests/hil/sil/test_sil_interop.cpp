@@ -20,11 +20,7 @@
 namespace {
 
 namespace avr = fopid::can::avr;
-using fopid::hil::test::fresh_results_dir;
-using fopid::hil::test::read_text;
-using fopid::hil::test::run_command;
-using fopid::hil::test::run_sandboxed;
-using fopid::hil::test::write_text;
+using namespace fopid::hil::test;
 
 const std::string kBin = std::string(FOPID_BINARY_DIR) + "/bin";
 const std::string kCoeffs = std::string(FOPID_SIL_DIR) + "/coeffs/b2.json";
