@@ -134,47 +134,47 @@ class ControlApp {
     }
   }
 
-  void on_measurement(const can::Frame& f) {
-    const auto r = rx_meas_.check(f, can::avr::kMeasurement);
+  // A protocol frame through its E2E check and its decoder; a frame that decodes but whose
+  // value the application does not accept (in_range false) is a bad frame and an out-of-range
+  // event. False when the frame is not to be used.
+  template <class Message, class InRange>
+  bool accept(const can::Frame& f, can::E2eReceiver& rx, const can::MessageSpec& spec, Message& out, InRange in_range) {
+    const auto r = rx.check(f, spec);
     count_e2e(r);
-    if (r.status != can::E2eStatus::ok) return;
-    can::avr::Measurement m{};
-    if (can::avr::decode(f, m) != can::avr::DecodeStatus::ok || m.terminal_voltage_pu < cfg_.measurement_min_pu ||
-        m.terminal_voltage_pu > cfg_.measurement_max_pu) {
+    if (r.status != can::E2eStatus::ok) return false;
+    if (can::avr::decode(f, out) != can::avr::DecodeStatus::ok || !in_range(out)) {
       ++st_.bad_frames;
       events_ |= fault::out_of_range;
-      return;
+      return false;
     }
+    return true;
+  }
+
+  void on_measurement(const can::Frame& f) {
+    can::avr::Measurement m{};
+    const auto in_range = [this](const can::avr::Measurement& v) {
+      return !(v.terminal_voltage_pu < cfg_.measurement_min_pu || v.terminal_voltage_pu > cfg_.measurement_max_pu);
+    };
+    if (!accept(f, rx_meas_, can::avr::kMeasurement, m, in_range)) return;
     st_.measurement_pu = m.terminal_voltage_pu;
     fresh_measurement_ = true;
   }
 
   void on_setpoint(const can::Frame& f) {
-    const auto r = rx_setpoint_.check(f, can::avr::kSetPoint);
-    count_e2e(r);
-    if (r.status != can::E2eStatus::ok) return;
     can::avr::SetPoint sp{};
-    if (can::avr::decode(f, sp) != can::avr::DecodeStatus::ok || sp.voltage_ref_pu < cfg_.setpoint_min_pu ||
-        sp.voltage_ref_pu > cfg_.setpoint_max_pu) {
-      ++st_.bad_frames;
-      events_ |= fault::out_of_range;
-      return;
-    }
+    const auto in_range = [this](const can::avr::SetPoint& v) {
+      return !(v.voltage_ref_pu < cfg_.setpoint_min_pu || v.voltage_ref_pu > cfg_.setpoint_max_pu);
+    };
+    if (!accept(f, rx_setpoint_, can::avr::kSetPoint, sp, in_range)) return;
     st_.target_setpoint_pu = sp.voltage_ref_pu;
     if (!sp.enable) saw_disable_ = true;
     st_.enabled = sp.enable;
   }
 
   void on_design(const can::Frame& f) {
-    const auto r = rx_design_.check(f, can::avr::kDesignSelect);
-    count_e2e(r);
-    if (r.status != can::E2eStatus::ok) return;
     can::avr::DesignSelect ds{};
-    if (can::avr::decode(f, ds) != can::avr::DecodeStatus::ok || ds.design_index >= design_count_) {
-      ++st_.bad_frames;
-      events_ |= fault::out_of_range;
-      return;
-    }
+    const auto in_range = [this](const can::avr::DesignSelect& v) { return v.design_index < design_count_; };
+    if (!accept(f, rx_design_, can::avr::kDesignSelect, ds, in_range)) return;
     requested_design_ = ds.design_index;
     design_requested_ = true;
   }

@@ -61,8 +61,12 @@ double max_raw_pu() {
   return static_cast<double>(all_ones_raw()) * static_cast<double>(can::avr::kMeasTerminalVoltage.factor);
 }
 
+// A bad value sent as a well-formed frame: the raw voltage replaced, the E2E header recomputed
+// for the frame's own counter, so that only the receiver's range check can catch it.
 void set_measurement_raw(can::Frame& f, std::uint32_t raw) {
   can::raw_set(f, can::avr::kMeasTerminalVoltage, raw);
+  const auto counter = static_cast<std::uint8_t>(can::raw_get(f, can::avr::kMeasurementSignals[can::avr::kCounterSignal]));
+  can::e2e_protect(f, can::avr::kMeasurement, counter);
 }
 
 }  // namespace
@@ -213,6 +217,11 @@ void FaultInjector::pre_measurement(std::int64_t k, std::vector<can::Frame>& out
   delayed_.erase(due, delayed_.end());
 }
 
+void FaultInjector::send_with_counter(can::Frame& f, std::uint8_t counter) {
+  can::e2e_protect(f, can::avr::kMeasurement, counter);
+  counter_ = static_cast<std::uint8_t>((counter + 1) % can::kE2eCounterModulo);
+}
+
 bool FaultInjector::measurement(std::int64_t k, float v_pu, std::vector<can::Frame>& out) {
   if (silent(k)) return true;
   const std::uint8_t counter = counter_;
@@ -234,8 +243,7 @@ bool FaultInjector::measurement(std::int64_t k, float v_pu, std::vector<can::Fra
         break;
       case FaultType::stale_counter:
         if (active_burst(fs, k) && have_last_) {
-          can::e2e_protect(f, can::avr::kMeasurement, last_counter_);
-          counter_ = static_cast<std::uint8_t>((last_counter_ + 1) % can::kE2eCounterModulo);
+          send_with_counter(f, last_counter_);
           ++counts_.stale;
           touched = true;
         }
@@ -243,8 +251,7 @@ bool FaultInjector::measurement(std::int64_t k, float v_pu, std::vector<can::Fra
       case FaultType::jumped_counter:
         if (k == fs.from_k) {
           const auto jumped = static_cast<std::uint8_t>((counter + fs.jump) % can::kE2eCounterModulo);
-          can::e2e_protect(f, can::avr::kMeasurement, jumped);
-          counter_ = static_cast<std::uint8_t>((jumped + 1) % can::kE2eCounterModulo);
+          send_with_counter(f, jumped);
           ++counts_.jumped;
           touched = true;
         }
@@ -252,7 +259,6 @@ bool FaultInjector::measurement(std::int64_t k, float v_pu, std::vector<can::Fra
       case FaultType::nan_value:
         if (active_burst(fs, k)) {
           set_measurement_raw(f, all_ones_raw());
-          can::e2e_protect(f, can::avr::kMeasurement, static_cast<std::uint8_t>(can::raw_get(f, can::avr::kMeasurementSignals[can::avr::kCounterSignal])));
           ++counts_.bad_value;
           touched = true;
         }
@@ -262,7 +268,6 @@ bool FaultInjector::measurement(std::int64_t k, float v_pu, std::vector<can::Fra
           const auto& sig = can::avr::kMeasTerminalVoltage;
           const double raw = std::round(fs.value_pu / static_cast<double>(sig.factor));
           set_measurement_raw(f, static_cast<std::uint32_t>(static_cast<std::int64_t>(raw)) & all_ones_raw());
-          can::e2e_protect(f, can::avr::kMeasurement, static_cast<std::uint8_t>(can::raw_get(f, can::avr::kMeasurementSignals[can::avr::kCounterSignal])));
           ++counts_.bad_value;
           touched = true;
         }

@@ -96,6 +96,8 @@ class FaultInjector {
  private:
   bool active_window(const FaultSpec& f, std::int64_t k) const { return k >= f.from_k && k < f.to_k; }
   bool active_burst(const FaultSpec& f, std::int64_t k) const { return k >= f.from_k && k < f.from_k + f.frames; }
+  // The frame goes out with this counter (repeated or jumped); the sequence continues after it.
+  void send_with_counter(can::Frame& f, std::uint8_t counter);
 
   std::vector<FaultSpec> faults_;
   std::vector<std::mt19937_64> rngs_;

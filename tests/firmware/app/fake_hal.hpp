@@ -11,14 +11,17 @@
 
 namespace fopid::fw::test {
 
+// Hal::can_receive on a queue the test fills: the oldest frame first.
+inline bool pop_frame(std::deque<can::Frame>& queue, can::Frame& out) {
+  if (queue.empty()) return false;
+  out = queue.front();
+  queue.pop_front();
+  return true;
+}
+
 class FakeHal final : public Hal {
  public:
-  bool can_receive(can::Frame& out) override {
-    if (rx.empty()) return false;
-    out = rx.front();
-    rx.pop_front();
-    return true;
-  }
+  bool can_receive(can::Frame& out) override { return pop_frame(rx, out); }
   bool can_transmit(const can::Frame& frame) override {
     if (!tx_ok) return false;
     tx.push_back(frame);

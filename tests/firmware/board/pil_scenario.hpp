@@ -17,6 +17,7 @@
 #include "firmware/app/hal.hpp"
 #include "firmware/board/common/app_instance.hpp"
 #include "firmware/board/pil/frame_record.hpp"
+#include "tests/firmware/app/fake_hal.hpp"
 
 namespace fopid::test {
 
@@ -25,12 +26,7 @@ class LoopHal final : public fw::Hal {
   std::deque<can::Frame> rx;
   std::vector<board::pil::FrameRecord> tx;
   std::uint64_t now = 0;
-  bool can_receive(can::Frame& out) override {
-    if (rx.empty()) return false;
-    out = rx.front();
-    rx.pop_front();
-    return true;
-  }
+  bool can_receive(can::Frame& out) override { return fw::test::pop_frame(rx, out); }
   bool can_transmit(const can::Frame& f) override {
     tx.push_back({static_cast<std::uint32_t>(now), f});
     return true;

@@ -116,12 +116,7 @@ TEST(PlantLoop, SameScenarioSameBytes) {
   s.duration_s = 2.0;
   s.noise_std_pu = 0.002;
   s.noise_seed = 11;
-  fopid::hil::FaultSpec loss;
-  loss.type = fopid::hil::FaultType::loss;
-  loss.from_k = 500;
-  loss.to_k = 1500;
-  loss.rate = 0.05;
-  s.faults = {loss};
+  s.faults = {{.type = fopid::hil::FaultType::loss, .from_k = 500, .to_k = 1500, .rate = 0.05}};
   ProportionalPeer a(0.05), b(0.05);
   const auto ra = fopid::hil::run_plant_loop(s, a, fast_options());
   const auto rb = fopid::hil::run_plant_loop(s, b, fast_options());
@@ -133,16 +128,8 @@ TEST(PlantLoop, SameScenarioSameBytes) {
 TEST(PlantLoop, InjectedFaultsReachThePeer) {
   auto s = step_scenario();
   s.duration_s = 0.5;
-  fopid::hil::FaultSpec crc;
-  crc.type = fopid::hil::FaultType::bad_crc;
-  crc.from_k = 200;
-  crc.frames = 3;
-  crc.to_k = 203;
-  fopid::hil::FaultSpec flood;
-  flood.type = fopid::hil::FaultType::flood;
-  flood.from_k = 300;
-  flood.to_k = 310;
-  s.faults = {crc, flood};
+  s.faults = {{.type = fopid::hil::FaultType::bad_crc, .from_k = 200, .to_k = 203, .frames = 3},
+              {.type = fopid::hil::FaultType::flood, .from_k = 300, .to_k = 310}};
   ProportionalPeer peer(0.05);
   const auto r = fopid::hil::run_plant_loop(s, peer, fast_options());
   ASSERT_TRUE(r.ok) << r.error;
