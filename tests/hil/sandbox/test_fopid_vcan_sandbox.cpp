@@ -119,11 +119,11 @@ TEST(VcanSandbox, CandumpRecordsFramesFromCanUtilsAndFromOwnSocketCode) {
 }
 
 TEST(VcanSandbox, ScriptExitCodeAndOutputComeBack) {
-  const std::string dir = fresh_results_dir("sandbox_exit");
-  write_text(dir + "/script.sh",
-             "ip link show \"$FOPID_CAN_IFACE\" | grep -q 'link/can' || exit 3\n"
-             "ip link show \"$FOPID_CAN_IFACE\" | grep -q '[<,]UP[,>]' || exit 4\n"
-             "echo to-stdout; echo to-stderr >&2; exit 7\n");
+  const std::string dir = results_dir_with_script(
+      "sandbox_exit",
+      "ip link show \"$FOPID_CAN_IFACE\" | grep -q 'link/can' || exit 3\n"
+      "ip link show \"$FOPID_CAN_IFACE\" | grep -q '[<,]UP[,>]' || exit 4\n"
+      "echo to-stdout; echo to-stderr >&2; exit 7\n");
   const auto r = run_sandboxed(kSandbox, dir);
   EXPECT_EQ(r.exit_code, 7) << r.err;
   EXPECT_EQ(r.out, "to-stdout\n");
@@ -131,8 +131,7 @@ TEST(VcanSandbox, ScriptExitCodeAndOutputComeBack) {
 }
 
 TEST(VcanSandbox, KernelThatDoesNotBootIsAClearFailure) {
-  const std::string dir = fresh_results_dir("sandbox_noboot");
-  write_text(dir + "/script.sh", "exit 0\n");
+  const std::string dir = results_dir_with_script("sandbox_noboot", "exit 0\n");
   // /bin/false stands in for a UML kernel that dies at once.
   const auto r = run_sandboxed(kSandbox, dir, "--mode uml", "FOPID_UML_KERNEL=/bin/false");
   EXPECT_EQ(r.exit_code, 92);
@@ -176,8 +175,7 @@ TEST(VcanSandbox, XsaveProbeReportsTheEnabledStateSize) {
 // Where the probe says UML would panic (simulated with a limit of 0 bytes), auto goes on to
 // QEMU and says why it passed over each backend, on stderr and in timing.env.
 TEST(VcanSandbox, AutoPassesOverUmlWhenTheProbeSaysItWouldPanic) {
-  const std::string dir = fresh_results_dir("sandbox_auto_xsave");
-  write_text(dir + "/script.sh", "echo \"sandbox=$FOPID_SANDBOX\"\n");
+  const std::string dir = results_dir_with_script("sandbox_auto_xsave", "echo \"sandbox=$FOPID_SANDBOX\"\n");
   const auto r = run_sandboxed(kSandbox, dir, "--mode auto", "FOPID_UML_XSAVE_LIMIT=0");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto env = read_env(dir + "/sandbox/timing.env");
@@ -199,8 +197,7 @@ TEST(VcanSandbox, AutoPassesOverUmlWhenTheProbeSaysItWouldPanic) {
 }
 
 TEST(VcanSandbox, NoWorkingBackendFailsWith91AndOneLinePerBackend) {
-  const std::string dir = fresh_results_dir("sandbox_none");
-  write_text(dir + "/script.sh", "exit 0\n");
+  const std::string dir = results_dir_with_script("sandbox_none", "exit 0\n");
   const auto r = run_sandboxed(kSandbox, dir, "--mode auto", "FOPID_UML_KERNEL=/nonexistent/linux.uml FOPID_QEMU=/nonexistent/qemu-system-x86_64");
   if (r.exit_code == 0) {
     EXPECT_EQ(read_env(dir + "/sandbox/timing.env").at("backend"), "host");  // a kernel with vcan
@@ -216,12 +213,12 @@ TEST(VcanSandbox, NoWorkingBackendFailsWith91AndOneLinePerBackend) {
 // --- the QEMU backend, asked for by name ---------------------------------------------------
 
 TEST(VcanSandboxQemu, RunsTheScriptWithVcanAndReportsBackend) {
-  const std::string dir = fresh_results_dir("sandbox_qemu_exit");
-  write_text(dir + "/script.sh",
-             "ip link show \"$FOPID_CAN_IFACE\" | grep -q 'link/can' || exit 3\n"
-             "ip link show \"$FOPID_CAN_IFACE\" | grep -q '[<,]UP[,>]' || exit 4\n"
-             "echo \"$FOPID_SANDBOX $FOPID_CAN_IFACE\" > \"$FOPID_RESULTS_DIR/seen.txt\"\n"
-             "echo to-stdout; echo to-stderr >&2; exit 7\n");
+  const std::string dir = results_dir_with_script(
+      "sandbox_qemu_exit",
+      "ip link show \"$FOPID_CAN_IFACE\" | grep -q 'link/can' || exit 3\n"
+      "ip link show \"$FOPID_CAN_IFACE\" | grep -q '[<,]UP[,>]' || exit 4\n"
+      "echo \"$FOPID_SANDBOX $FOPID_CAN_IFACE\" > \"$FOPID_RESULTS_DIR/seen.txt\"\n"
+      "echo to-stdout; echo to-stderr >&2; exit 7\n");
   const auto r = run_sandboxed(kSandbox, dir, "--mode qemu");
   EXPECT_EQ(r.exit_code, 7) << r.err;
   EXPECT_EQ(r.out, "to-stdout\n");
@@ -257,8 +254,7 @@ std::string fake_kernel_dir(const std::string& dir, const std::string& replace, 
 }
 
 TEST(VcanSandboxQemu, KernelThatDoesNotBootIsAClearFailure) {
-  const std::string dir = fresh_results_dir("sandbox_qemu_noboot");
-  write_text(dir + "/script.sh", "exit 0\n");
+  const std::string dir = results_dir_with_script("sandbox_qemu_noboot", "exit 0\n");
   const std::string k = fake_kernel_dir(dir, "vmlinux", "not a kernel\n");
   const auto r = run_sandboxed(kSandbox, dir, "--mode qemu --timeout 60", "FOPID_QEMU_KERNEL_DIR='" + k + "'");
   EXPECT_EQ(r.exit_code, 92) << r.err;
@@ -266,8 +262,7 @@ TEST(VcanSandboxQemu, KernelThatDoesNotBootIsAClearFailure) {
 }
 
 TEST(VcanSandboxQemu, ModuleTheGuestKernelRejectsIsAClearFailure) {
-  const std::string dir = fresh_results_dir("sandbox_qemu_badmodule");
-  write_text(dir + "/script.sh", "exit 0\n");
+  const std::string dir = results_dir_with_script("sandbox_qemu_badmodule", "exit 0\n");
   const std::string k = fake_kernel_dir(dir, "can/vcan.ko", "not a kernel module\n");
   const auto r = run_sandboxed(kSandbox, dir, "--mode qemu", "FOPID_QEMU_KERNEL_DIR='" + k + "'");
   EXPECT_EQ(r.exit_code, 93) << r.err;
@@ -276,8 +271,7 @@ TEST(VcanSandboxQemu, ModuleTheGuestKernelRejectsIsAClearFailure) {
 }
 
 TEST(VcanSandboxQemu, UnpreparedGuestKernelIsAClearFailure) {
-  const std::string dir = fresh_results_dir("sandbox_qemu_nokernel");
-  write_text(dir + "/script.sh", "exit 0\n");
+  const std::string dir = results_dir_with_script("sandbox_qemu_nokernel", "exit 0\n");
   const auto r = run_sandboxed(kSandbox, dir, "--mode qemu", "FOPID_QEMU_KERNEL_DIR='" + dir + "/none'");
   EXPECT_EQ(r.exit_code, 91) << r.err;
   EXPECT_NE(r.err.find("qemu: the guest kernel is not prepared"), std::string::npos) << r.err;
@@ -285,8 +279,7 @@ TEST(VcanSandboxQemu, UnpreparedGuestKernelIsAClearFailure) {
 }
 
 TEST(VcanSandbox, UmlModuleTheGuestKernelRejectsIsAClearFailure) {
-  const std::string dir = fresh_results_dir("sandbox_badmodule");
-  write_text(dir + "/script.sh", "exit 0\n");
+  const std::string dir = results_dir_with_script("sandbox_badmodule", "exit 0\n");
   // A module tree like Debian's, whose vcan.ko is not a module: the guest init must say so.
   std::string version;
   for (const auto& e : std::filesystem::directory_iterator("/usr/lib/uml/modules")) version = e.path().filename().string();
@@ -312,8 +305,7 @@ TEST(VcanSandbox, UmlModuleTheGuestKernelRejectsIsAClearFailure) {
 }
 
 TEST(VcanSandbox, MissingUmlKernelIsAClearFailure) {
-  const std::string dir = fresh_results_dir("sandbox_nokernel");
-  write_text(dir + "/script.sh", "exit 0\n");
+  const std::string dir = results_dir_with_script("sandbox_nokernel", "exit 0\n");
   const auto r = run_sandboxed(kSandbox, dir, "--mode uml", "FOPID_UML_KERNEL=/nonexistent/linux.uml");
   EXPECT_EQ(r.exit_code, 91);
   EXPECT_NE(r.err.find("user-mode-linux"), std::string::npos) << r.err;

@@ -44,4 +44,10 @@ std::string fresh_results_dir(const std::string& name) {
   return dir.string();
 }
 
+std::string results_dir_with_script(const std::string& name, const std::string& script) {
+  const std::string dir = fresh_results_dir(name);
+  write_text(dir + "/script.sh", script);
+  return dir;
+}
+
 }  // namespace fopid::hil::test

@@ -24,4 +24,7 @@ CommandResult run_sandboxed(const std::string& sandbox, const std::string& dir, 
 // A fresh, empty directory under the build tree for one test's results.
 std::string fresh_results_dir(const std::string& name);
 
+// fresh_results_dir(name) holding `script` as script.sh, for run_sandboxed.
+std::string results_dir_with_script(const std::string& name, const std::string& script);
+
 }  // namespace fopid::hil::test

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,13 @@ inline CliRun run(const std::string& args) {
                           " 2>" + (d / "stderr").string();
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(d / "stdout"), slurp(d / "stderr")};
+}
+
+// Each command line in turn; the caller asserts on the results.
+inline std::vector<CliRun> run_each(std::initializer_list<std::string> args) {
+  std::vector<CliRun> runs;
+  for (const auto& a : args) runs.push_back(run(a));
+  return runs;
 }
 
 // A bad command line: exit 2, nothing on stdout, and `names` (the flag or the problem) on stderr.

@@ -30,12 +30,11 @@ std::set<std::string> listing(const fs::path& dir) {
 TEST(CliTune, SameSeedByteIdenticalAcrossRunsAndThreads) {
   const fs::path d = scratch();
   const std::string common = " --pop 40 --gen 15 --elite 6 --seed 11 --quiet --out ";
-  const auto a = run("tune --threads 1" + common + (d / "t1a").string());
-  const auto b = run("tune --threads 1" + common + (d / "t1b").string());
-  const auto c = run("tune --threads 2" + common + (d / "t2").string());
-  ASSERT_EQ(a.code, 0) << a.err;
-  ASSERT_EQ(b.code, 0) << b.err;
-  ASSERT_EQ(c.code, 0) << c.err;
+  const auto runs = run_each({"tune --threads 1" + common + (d / "t1a").string(),
+                               "tune --threads 1" + common + (d / "t1b").string(),
+                               "tune --threads 2" + common + (d / "t2").string()});
+  for (const auto& r : runs) ASSERT_EQ(r.code, 0) << r.err;
+  const CliRun& a = runs[0];
   const std::string ref = slurp(d / "t1a" / "pareto.csv");
   EXPECT_GT(ref.size(), 100u);
   EXPECT_EQ(ref, slurp(d / "t1b" / "pareto.csv"));
@@ -140,10 +139,10 @@ TEST(CliTune, DiscreteFrontIsTheDeployedLoopsAndDeterministic) {
   const fs::path d = scratch();
   const std::string common = " --approx discrete --ts 1e-3 --realization float32 --band 0.01,1000 "
                              "--pop 30 --gen 8 --elite 4 --cr 0.2 --seed 3 --quiet --out ";
-  const auto a = run("tune --threads 1" + common + (d / "d1").string());
-  const auto b = run("tune --threads 2" + common + (d / "d2").string());
-  ASSERT_EQ(a.code, 0) << a.err;
-  ASSERT_EQ(b.code, 0) << b.err;
+  for (const auto& r : run_each({"tune --threads 1" + common + (d / "d1").string(),
+                                 "tune --threads 2" + common + (d / "d2").string()})) {
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
   const std::string front = slurp(d / "d1" / "pareto.csv");
   EXPECT_EQ(front, slurp(d / "d2" / "pareto.csv"));
   const auto j = nlohmann::json::parse(slurp(d / "d1" / "run.json"));
@@ -199,12 +198,11 @@ TEST(CliStudy, WritesStatisticsAndBoxPlot) {
 TEST(CliTune, DefaultPresetAndPaperPreset) {
   const fs::path d = scratch();
   const std::string small = " --pop 40 --gen 10 --elite 6 --seed 4 --quiet --out ";
-  const auto a = run("tune --threads 1" + small + (d / "pa").string());
-  const auto b = run("tune --threads 2" + small + (d / "pb").string());
-  const auto p = run("tune --preset paper --threads 2" + small + (d / "pp").string());
-  ASSERT_EQ(a.code, 0) << a.err;
-  ASSERT_EQ(b.code, 0) << b.err;
-  ASSERT_EQ(p.code, 0) << p.err;
+  for (const auto& r : run_each({"tune --threads 1" + small + (d / "pa").string(),
+                                 "tune --threads 2" + small + (d / "pb").string(),
+                                 "tune --preset paper --threads 2" + small + (d / "pp").string()})) {
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
   EXPECT_EQ(slurp(d / "pa" / "pareto.csv"), slurp(d / "pb" / "pareto.csv"));
   const auto ja = nlohmann::json::parse(slurp(d / "pa" / "run.json"));
   const auto jp = nlohmann::json::parse(slurp(d / "pp" / "run.json"));
