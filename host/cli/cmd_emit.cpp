@@ -247,8 +247,8 @@ void run(const EmitArgs& a) {
 
 }  // namespace
 
-void register_emit(CLI::App& app) {
-  const auto [cmd, a] = add_command<EmitArgs>(app, "emit", "Discretise, quantise and write a coefficient header for common/runtime");
+void register_emit(CLI::App* cmd) {
+  const auto a = std::make_shared<EmitArgs>();
   cmd->add_option("--controller", a->controller, "controller structure")
       ->check(CLI::IsMember({"pid", "fopid"}))
       ->capture_default_str();

@@ -223,10 +223,8 @@ void run(const EvaluateArgs& a) {
 
 }  // namespace
 
-void register_evaluate(CLI::App& app) {
-  const auto [cmd, args] = add_command<EvaluateArgs>(
-      app,
-      "evaluate", "Gain/phase crossovers and margins, Ms, closed-loop stability and step metrics");
+void register_evaluate(CLI::App* cmd) {
+  const auto args = std::make_shared<EvaluateArgs>();
   cmd->add_option("--controller", args->controller, "controller structure")
       ->required()
       ->check(CLI::IsMember({"pid", "fopid"}));

@@ -93,13 +93,8 @@ void run(const SimulateArgs& a) {
 
 }  // namespace
 
-void register_simulate(CLI::App& app) {
-  const auto [cmd, args] = add_command<SimulateArgs>(
-      app,
-      "simulate",
-      "Time-domain run of the loop as deployed: the common runtime on the quantised coefficients, "
-      "the plant discretised exactly (ZOH), the computation delay, the limits and the DBC's "
-      "measurement/command quantisation. Writes a trace CSV; the reference for SIL over vcan.");
+void register_simulate(CLI::App* cmd) {
+  const auto args = std::make_shared<SimulateArgs>();
   cmd->add_option("--controller", args->controller, "controller structure")
       ->check(CLI::IsMember({"pid", "fopid"}))
       ->capture_default_str();

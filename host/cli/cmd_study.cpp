@@ -74,12 +74,8 @@ void run(const StudyArgs& a) {
 
 }  // namespace
 
-void register_study(CLI::App& app) {
-  const auto [cmd, args] = add_command<StudyArgs>(
-      app,
-      "study",
-      "Compare random sources (and crossover fractions) over many seeds: final hypervolume per run "
-      "(seeds 1..S), median/IQR per arm, two-sided Mann-Whitney U with tie correction, box plot.");
+void register_study(CLI::App* cmd) {
+  const auto args = std::make_shared<StudyArgs>();
   add_tune_options(*cmd, args->tune, true);
   cmd->add_option("--seeds", args->seeds, "runs per arm (seeds 1..S)")->capture_default_str();
   cmd->callback([args] { run(*args); });

@@ -79,14 +79,8 @@ void run(const TuneArgs& a) {
 
 }  // namespace
 
-void register_tune(CLI::App& app) {
-  const auto [cmd, args] = add_command<TuneArgs>(
-      app,
-      "tune",
-      "NSGA-II tuning of the AVR controller: maximise J1 = wgc and J2 = phase margin of G_eff "
-      "subject to a stable closed loop, GM > 0 and PM > 0 (constraint-domination, no penalty). "
-      "Writes pareto.csv, run.json (hypervolume per generation: area in the (wgc rad/s, PM deg) "
-      "plane above reference (0, 0)) and pareto.png into --out.");
+void register_tune(CLI::App* cmd) {
+  const auto args = std::make_shared<TuneArgs>();
   add_tune_options(*cmd, *args, false);
   cmd->callback([args, cmd] {
     apply_tune_preset(*cmd, *args);

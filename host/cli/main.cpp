@@ -2,15 +2,44 @@
 #include "host/cli/commands.hpp"
 #include "host/cli/run_app.hpp"
 
+namespace {
+
+// The subcommands, in the order --help lists them, with the summary it shows.
+struct Subcommand {
+  const char* name;
+  const char* summary;
+  void (*add)(CLI::App* cmd);
+};
+
+const Subcommand kSubcommands[] = {
+    {"evaluate", "Gain/phase crossovers and margins, Ms, closed-loop stability and step metrics",
+     fopid::cli::register_evaluate},
+    {"tune",
+     "NSGA-II tuning of the AVR controller: maximise J1 = wgc and J2 = phase margin of G_eff "
+     "subject to a stable closed loop, GM > 0 and PM > 0 (constraint-domination, no penalty). "
+     "Writes pareto.csv, run.json (hypervolume per generation: area in the (wgc rad/s, PM deg) "
+     "plane above reference (0, 0)) and pareto.png into --out.",
+     fopid::cli::register_tune},
+    {"study",
+     "Compare random sources (and crossover fractions) over many seeds: final hypervolume per run "
+     "(seeds 1..S), median/IQR per arm, two-sided Mann-Whitney U with tie correction, box plot.",
+     fopid::cli::register_study},
+    {"emit", "Discretise, quantise and write a coefficient header for common/runtime",
+     fopid::cli::register_emit},
+    {"simulate",
+     "Time-domain run of the loop as deployed: the common runtime on the quantised coefficients, "
+     "the plant discretised exactly (ZOH), the computation delay, the limits and the DBC's "
+     "measurement/command quantisation. Writes a trace CSV; the reference for SIL over vcan.",
+     fopid::cli::register_simulate},
+};
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"fopid-tune: frequency-domain FOPID/PID design for the AVR of a synchronous generator",
                "fopid-tune"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "fopid-tune 0.1.0");
-  fopid::cli::register_evaluate(app);
-  fopid::cli::register_tune(app);
-  fopid::cli::register_study(app);
-  fopid::cli::register_emit(app);
-  fopid::cli::register_simulate(app);
+  for (const auto& c : kSubcommands) c.add(app.add_subcommand(c.name, c.summary));
   return fopid::cli::run_app(app, argc, argv);
 }
