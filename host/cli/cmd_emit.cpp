@@ -249,9 +249,7 @@ void run(const EmitArgs& a) {
 
 void register_emit(CLI::App* cmd) {
   const auto a = std::make_shared<EmitArgs>();
-  cmd->add_option("--controller", a->controller, "controller structure")
-      ->check(CLI::IsMember({"pid", "fopid"}))
-      ->capture_default_str();
+  add_controller_option(cmd, a->controller);
   cmd->add_option("--gains", a->gains, "KP,KI,KD[,LAMBDA,MU]; repeat for several designs in one header");
   cmd->add_option("--from", a->from,
                   "front CSV (e.g. DIR/pareto.csv): header with kp,ki,kd[,lambda,mu] and, for knee/pm=/wgc=, "

@@ -95,9 +95,7 @@ void run(const SimulateArgs& a) {
 
 void register_simulate(CLI::App* cmd) {
   const auto args = std::make_shared<SimulateArgs>();
-  cmd->add_option("--controller", args->controller, "controller structure")
-      ->check(CLI::IsMember({"pid", "fopid"}))
-      ->capture_default_str();
+  add_controller_option(cmd, args->controller);
   cmd->add_option("--gains", args->gains, "KP,KI,KD (pid) or KP,KI,KD,LAMBDA,MU (fopid)")->required();
   cmd->add_option("--order", args->order, "Oustaloup order N: 2N+1 zero/pole pairs")->capture_default_str();
   cmd->add_option("--band", args->band, "approximation band WB,WH in rad/s")->capture_default_str();

@@ -7,6 +7,12 @@
 
 namespace fopid::cli {
 
+void add_controller_option(CLI::App* cmd, std::string& controller) {
+  cmd->add_option("--controller", controller, "controller structure")
+      ->check(CLI::IsMember({"pid", "fopid"}))
+      ->capture_default_str();
+}
+
 design::FopidGains gains_from(const std::vector<double>& v, design::ControllerKind kind, std::string_view what) {
   const bool pid = kind == design::ControllerKind::pid;
   const std::size_t want = pid ? 3 : 5;
