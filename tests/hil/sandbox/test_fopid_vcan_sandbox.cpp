@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include <filesystem>
+#include <initializer_list>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -22,6 +23,12 @@ using namespace fopid::hil::test;
 
 const std::string kBin = std::string(FOPID_BINARY_DIR) + "/bin";
 const std::string kSandbox = kBin + "/fopid-vcan-sandbox";
+
+// The sandbox failed with its exit code `code` and said each of `phrases` on stderr.
+void expect_failure(const CommandResult& r, int code, std::initializer_list<const char*> phrases) {
+  EXPECT_EQ(r.exit_code, code) << r.err;
+  for (const char* phrase : phrases) EXPECT_NE(r.err.find(phrase), std::string::npos) << phrase << " not in: " << r.err;
+}
 
 std::vector<LoggedFrame> parse_log(const std::string& path) {
   std::vector<LoggedFrame> frames;
@@ -134,8 +141,7 @@ TEST(VcanSandbox, KernelThatDoesNotBootIsAClearFailure) {
   const std::string dir = results_dir_with_script("sandbox_noboot", "exit 0\n");
   // /bin/false stands in for a UML kernel that dies at once.
   const auto r = run_sandboxed(kSandbox, dir, "--mode uml", "FOPID_UML_KERNEL=/bin/false");
-  EXPECT_EQ(r.exit_code, 92);
-  EXPECT_NE(r.err.find("UML guest did not boot"), std::string::npos) << r.err;
+  expect_failure(r, 92, {"UML guest did not boot"});
 }
 
 // The XSAVE probe, against an independent computation of the same size: the end of the highest
@@ -257,25 +263,20 @@ TEST(VcanSandboxQemu, KernelThatDoesNotBootIsAClearFailure) {
   const std::string dir = results_dir_with_script("sandbox_qemu_noboot", "exit 0\n");
   const std::string k = fake_kernel_dir(dir, "vmlinux", "not a kernel\n");
   const auto r = run_sandboxed(kSandbox, dir, "--mode qemu --timeout 60", "FOPID_QEMU_KERNEL_DIR='" + k + "'");
-  EXPECT_EQ(r.exit_code, 92) << r.err;
-  EXPECT_NE(r.err.find("QEMU guest did not boot"), std::string::npos) << r.err;
+  expect_failure(r, 92, {"QEMU guest did not boot"});
 }
 
 TEST(VcanSandboxQemu, ModuleTheGuestKernelRejectsIsAClearFailure) {
   const std::string dir = results_dir_with_script("sandbox_qemu_badmodule", "exit 0\n");
   const std::string k = fake_kernel_dir(dir, "can/vcan.ko", "not a kernel module\n");
   const auto r = run_sandboxed(kSandbox, dir, "--mode qemu", "FOPID_QEMU_KERNEL_DIR='" + k + "'");
-  EXPECT_EQ(r.exit_code, 93) << r.err;
-  EXPECT_NE(r.err.find("vcan could not be provisioned in the QEMU guest"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("vcan.ko"), std::string::npos) << r.err;
+  expect_failure(r, 93, {"vcan could not be provisioned in the QEMU guest", "vcan.ko"});
 }
 
 TEST(VcanSandboxQemu, UnpreparedGuestKernelIsAClearFailure) {
   const std::string dir = results_dir_with_script("sandbox_qemu_nokernel", "exit 0\n");
   const auto r = run_sandboxed(kSandbox, dir, "--mode qemu", "FOPID_QEMU_KERNEL_DIR='" + dir + "/none'");
-  EXPECT_EQ(r.exit_code, 91) << r.err;
-  EXPECT_NE(r.err.find("qemu: the guest kernel is not prepared"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("fopid-guest-kernel install"), std::string::npos) << r.err;
+  expect_failure(r, 91, {"qemu: the guest kernel is not prepared", "fopid-guest-kernel install"});
 }
 
 TEST(VcanSandbox, UmlModuleTheGuestKernelRejectsIsAClearFailure) {
@@ -295,27 +296,22 @@ TEST(VcanSandbox, UmlModuleTheGuestKernelRejectsIsAClearFailure) {
   if (run_command("'" + kBin + "/fopid-xsave-probe'", kBin).exit_code == 1) {
     // On this CPU UML 6.1 panics before any module loads: the defined outcome is exit 92, after
     // a warning that names the cause.
-    EXPECT_EQ(r.exit_code, 92) << r.err;
-    EXPECT_NE(r.err.find("XSAVE area is"), std::string::npos) << r.err;
+    expect_failure(r, 92, {"XSAVE area is"});
     return;
   }
-  EXPECT_EQ(r.exit_code, 93) << r.err;
-  EXPECT_NE(r.err.find("vcan could not be provisioned"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("vcan.ko"), std::string::npos) << r.err;
+  expect_failure(r, 93, {"vcan could not be provisioned", "vcan.ko"});
 }
 
 TEST(VcanSandbox, MissingUmlKernelIsAClearFailure) {
   const std::string dir = results_dir_with_script("sandbox_nokernel", "exit 0\n");
   const auto r = run_sandboxed(kSandbox, dir, "--mode uml", "FOPID_UML_KERNEL=/nonexistent/linux.uml");
-  EXPECT_EQ(r.exit_code, 91);
-  EXPECT_NE(r.err.find("user-mode-linux"), std::string::npos) << r.err;
+  expect_failure(r, 91, {"user-mode-linux"});
 }
 
 TEST(VcanSandbox, BadUsageIsAClearFailure) {
   const std::string dir = fresh_results_dir("sandbox_usage");
   const auto r = run_command("'" + kSandbox + "' --mode sideways --results '" + dir + "' /dev/null", dir);
-  EXPECT_EQ(r.exit_code, 90);
-  EXPECT_NE(r.err.find("--mode must be"), std::string::npos) << r.err;
+  expect_failure(r, 90, {"--mode must be"});
 }
 
 }  // namespace
