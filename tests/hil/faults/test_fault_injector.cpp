@@ -75,27 +75,22 @@ TEST(FaultInjector, StaleCounterIsARepeatAndTheSequenceResumes) {
 }
 
 TEST(FaultInjector, JumpedCounterBreaksTheSequence) {
-  FaultSpec f = burst(FaultType::jumped_counter, 4);
-  f.jump = 6;
-  FaultInjector inj({f});
+  FaultInjector inj({{.type = FaultType::jumped_counter, .from_k = 4, .to_k = 5, .jump = 6}});
   const auto st = classify(run(inj, 8));
   EXPECT_EQ(st[4], E2eStatus::wrong_sequence);
   EXPECT_EQ(st[5], E2eStatus::ok);
 }
 
 TEST(FaultInjector, WrongDlcIsAWrongLength) {
-  FaultSpec f = burst(FaultType::wrong_dlc, 2);
-  f.dlc = 8;
-  FaultInjector inj({f});
+  FaultInjector inj({{.type = FaultType::wrong_dlc, .from_k = 2, .to_k = 3, .dlc = 8}});
   const auto bus = run(inj, 4);
   EXPECT_EQ(bus[2][0].dlc, 8u);
   EXPECT_EQ(classify(bus)[2], E2eStatus::wrong_length);
 }
 
 TEST(FaultInjector, NanAndOutOfRangePassE2eButFailTheRangeCheck) {
-  FaultSpec oor = burst(FaultType::out_of_range, 3);
-  oor.value_pu = 3.5;
-  FaultInjector inj({burst(FaultType::nan_value, 1), oor});
+  FaultInjector inj(
+      {burst(FaultType::nan_value, 1), {.type = FaultType::out_of_range, .from_k = 3, .to_k = 4, .value_pu = 3.5}});
   const auto bus = run(inj, 5);
   for (auto s : classify(bus)) EXPECT_EQ(s, E2eStatus::ok);
   avr::Measurement m{};
@@ -107,12 +102,7 @@ TEST(FaultInjector, NanAndOutOfRangePassE2eButFailTheRangeCheck) {
 }
 
 TEST(FaultInjector, LossDropsAboutTheRateAndIsSeeded) {
-  FaultSpec f;
-  f.type = FaultType::loss;
-  f.from_k = 0;
-  f.to_k = 10000;
-  f.rate = 0.1;
-  f.seed = 9;
+  const FaultSpec f{.type = FaultType::loss, .from_k = 0, .to_k = 10000, .rate = 0.1, .seed = 9};
   FaultInjector a({f}), b({f});
   const auto bus_a = run(a, 10000);
   const auto bus_b = run(b, 10000);
@@ -135,9 +125,7 @@ TEST(FaultInjector, BurstLossLeavesACounterGap) {
 }
 
 TEST(FaultInjector, DelayedFramesArriveLateWithTheirOldCounter) {
-  FaultSpec f = burst(FaultType::delay, 3);
-  f.delay_frames = 2;
-  FaultInjector inj({f});
+  FaultInjector inj({{.type = FaultType::delay, .from_k = 3, .to_k = 4, .delay_frames = 2}});
   const auto bus = run(inj, 7);
   EXPECT_TRUE(bus[3].empty());
   ASSERT_EQ(bus[5].size(), 2u);
@@ -148,12 +136,7 @@ TEST(FaultInjector, DelayedFramesArriveLateWithTheirOldCounter) {
 }
 
 TEST(FaultInjector, FloodSendsTenForeignFramesPerPeriod) {
-  FaultSpec f;
-  f.type = FaultType::flood;
-  f.from_k = 1;
-  f.to_k = 3;
-  f.per_period = 10;
-  FaultInjector inj({f});
+  FaultInjector inj({{.type = FaultType::flood, .from_k = 1, .to_k = 3, .per_period = 10}});
   const auto bus = run(inj, 4);
   EXPECT_EQ(bus[0].size(), 1u);
   ASSERT_EQ(bus[1].size(), 11u);
@@ -165,16 +148,8 @@ TEST(FaultInjector, FloodSendsTenForeignFramesPerPeriod) {
 }
 
 TEST(FaultInjector, ErrorFramesAndSilence) {
-  FaultSpec e;
-  e.type = FaultType::error_frames;
-  e.from_k = 0;
-  e.to_k = 2;
-  e.per_period = 3;
-  FaultSpec s;
-  s.type = FaultType::silent;
-  s.from_k = 2;
-  s.to_k = 4;
-  FaultInjector inj({e, s});
+  FaultInjector inj({{.type = FaultType::error_frames, .from_k = 0, .to_k = 2, .per_period = 3},
+                     {.type = FaultType::silent, .from_k = 2, .to_k = 4}});
   const auto bus = run(inj, 5);
   ASSERT_EQ(bus[0].size(), 4u);
   EXPECT_TRUE(bus[0][0].error);
