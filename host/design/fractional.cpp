@@ -104,14 +104,15 @@ RealZpk refined_oustaloup(double alpha, int order, double wb_rad_s, double wh_ra
 
 void validate_band(int order, double wb_rad_s, double wh_rad_s) {
   if (order < kMinOrder || order > kMaxOrder) {
-    throw InputError("order", fmt::format("`order` {} is outside [{}, {}] (N: 2N+1 zero/pole pairs)", order, kMinOrder, kMaxOrder));
+    throw InputError("order", fmt::format("`order` {} is outside [{}, {}] (N: 2N+1 zero/pole pairs)", order,
+                                          kMinOrder, kMaxOrder));
   }
   if (!finite(wb_rad_s) || !(wb_rad_s > 0.0)) {
-    throw InputError("band", fmt::format("`band`: lower edge wb = {} rad/s must be finite and > 0", wb_rad_s));
+    throw InputError("band", fmt::format("`band` [WB, WH]: the lower edge WB = {} rad/s must be finite and > 0", wb_rad_s));
   }
   if (!finite(wh_rad_s) || !(wh_rad_s > wb_rad_s)) {
     throw InputError(
-        "band", fmt::format("`band` must satisfy wb < wh (got wb = {}, wh = {} rad/s)", wb_rad_s, wh_rad_s));
+        "band", fmt::format("`band` [WB, WH] must satisfy WB < WH (got WB = {}, WH = {} rad/s)", wb_rad_s, wh_rad_s));
   }
 }
 
