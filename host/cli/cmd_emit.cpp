@@ -182,7 +182,7 @@ std::vector<Candidate> candidates(const EmitArgs& a) {
 }
 
 void run(const EmitArgs& a) {
-  if (!realize::is_valid_identifier(a.name)) throw UsageError("--name '" + a.name + "' is not a valid C++ identifier");
+  realize::validate_name(a.name);  // before the designs are evaluated
   if (a.out.empty()) throw UsageError("--out DIR is required");
   const realize::DiscreteOptions dopt = to_discrete_options(a.discrete);
   design::EvalOptions eo;

@@ -9,11 +9,15 @@
 
 namespace fopid::realize {
 
+void validate_sample_time(double ts_s) {
+  if (!std::isfinite(ts_s) || !(ts_s > 0.0)) {
+    throw design::InputError("ts_s", fmt::format("`ts_s` must be a positive sample time in seconds, got {}", ts_s));
+  }
+}
+
 void validate(const DiscreteOptions& d) {
   using design::InputError;
-  if (!std::isfinite(d.ts_s) || !(d.ts_s > 0.0)) {
-    throw InputError("ts_s", fmt::format("`ts_s` must be a positive sample time in seconds, got {}", d.ts_s));
-  }
+  validate_sample_time(d.ts_s);
   if (!(d.prewarp_rad_s >= 0.0)) throw InputError("prewarp_rad_s", "`prewarp_rad_s` must be >= 0");
   if (!(d.rolloff_rad_s >= 0.0)) throw InputError("rolloff_rad_s", "`rolloff_rad_s` must be >= 0");
   if (d.delay_samples < 0 || d.delay_samples > kMaxDelaySamples) {

@@ -22,7 +22,10 @@ struct DiscreteOptions {
   bool accuracy = true;  // compute the frequency-response deviations (skip in the tuner's loop)
 };
 
-// Throws hosted::InputError naming the field: ts_s (finite, > 0), prewarp_rad_s and
+// Throws hosted::InputError with field "ts_s" unless the sample time is finite and > 0.
+void validate_sample_time(double ts_s);
+
+// Throws hosted::InputError naming the field: ts_s (validate_sample_time), prewarp_rad_s and
 // rolloff_rad_s (>= 0), delay_samples ([0, kMaxDelaySamples]), scaling.error_full_scale and
 // scaling.command_full_scale (finite, > 0), limits (finite, out_min < out_max).
 void validate(const DiscreteOptions& options);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include "host/design/input_error.hpp"
+#include "host/realize/discrete_options.hpp"
 #include <string>
 
 namespace fopid::realize {
@@ -50,9 +51,7 @@ const char* to_string(Method m) { return m == Method::matched ? "matched" : "tus
 
 DiscreteController discretize(const ContinuousController& c, const DiscretizeOptions& opt) {
   const double ts = opt.ts_s;
-  if (!std::isfinite(ts) || !(ts > 0.0)) {
-    throw design::InputError("sample time Ts must be positive, got " + std::to_string(ts));
-  }
+  validate_sample_time(ts);
   double k_tustin = 2.0 / ts;
   if (opt.method == Method::tustin && opt.prewarp_rad_s > 0.0) {
     check_corner(opt.prewarp_rad_s, ts, "pre-warping frequency");

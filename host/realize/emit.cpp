@@ -102,9 +102,7 @@ std::string limit_literal(const QuantizedDesign& q, bool max) {
 
 void check_items(const EmitOptions& opt, const std::vector<EmitItem>& items) {
   if (items.empty()) throw design::InputError("no design to emit");
-  if (!is_valid_identifier(opt.name)) {
-    throw design::InputError("name", "name '" + opt.name + "' is not a valid C++ identifier");
-  }
+  validate_name(opt.name);
   const auto& q0 = items.front().quantized;
   for (const auto& it : items) {
     if (it.quantized.realization != opt.realization || it.quantized.ts_s != q0.ts_s ||
@@ -131,6 +129,10 @@ bool is_valid_identifier(const std::string& name) {
     return false;  // reserved identifiers
   }
   return std::none_of(keywords.begin(), keywords.end(), [&](const char* k) { return name == k; });
+}
+
+void validate_name(const std::string& name) {
+  if (!is_valid_identifier(name)) throw design::InputError("name", "`name` '" + name + "' is not a valid C++ identifier");
 }
 
 std::uint32_t table_checksum(const EmitOptions& opt, const std::vector<EmitItem>& items) {

@@ -35,6 +35,8 @@ struct EmitOptions {
 
 // True when `name` is a valid C++ identifier that is not a keyword of C++20.
 bool is_valid_identifier(const std::string& name);
+// Throws hosted::InputError with field "name" unless is_valid_identifier(name).
+void validate_name(const std::string& name);
 
 std::uint32_t table_checksum(const EmitOptions& opt, const std::vector<EmitItem>& items);
 std::string header_text(const EmitOptions& opt, const std::vector<EmitItem>& items);
