@@ -7,3 +7,5 @@ fopid_add_gtest(test_coeff_file_emitted unit test_coeff_file_emitted.cpp LIBS fo
 fopid_add_gtest(test_socketcan unit test_socketcan.cpp LIBS fopid_hosted)
 fopid_add_gtest(test_zoh unit test_zoh.cpp LIBS fopid_hosted)
 fopid_add_gtest(test_step_metrics unit test_step_metrics.cpp LIBS fopid_hosted)
+fopid_add_gtest(test_quoting unit test_quoting.cpp LIBS fopid_hosted)
+fopid_add_gtest(test_text_file unit test_text_file.cpp LIBS fopid_hosted)

@@ -5,3 +5,5 @@ fopid_add_gtest(test_design_closed_loop unit test_closed_loop.cpp LIBS fopid_des
 fopid_add_gtest(test_design_argument_principle unit test_argument_principle.cpp LIBS fopid_design)
 fopid_add_gtest(test_design_step_response unit test_step_response.cpp LIBS fopid_design)
 fopid_add_gtest(test_design_evaluate unit test_evaluate.cpp LIBS fopid_design Threads::Threads)
+fopid_add_gtest(test_design_golden_section unit test_golden_section.cpp LIBS fopid_design)
+fopid_add_gtest(test_design_enum_names unit test_enum_names.cpp LIBS fopid_design)
