@@ -17,6 +17,7 @@
 #include "common/hosted/command_line.hpp"
 #include "common/hosted/socketcan.hpp"
 #include "hil/can/candump_log.hpp"
+#include "hil/can/recording_tool.hpp"
 
 static int program_main(int argc, char** argv) {
   CLI::App app{"fopid-can-probe: send or record numbered CAN frames through SocketCAN"};
@@ -38,12 +39,8 @@ static int program_main(int argc, char** argv) {
   recv->add_option("--timeout-ms", timeout_ms, "give up after this long without a frame");
   recv->add_option("--out", out_path, "log file")->required();
   if (const auto code = fopid::hosted::parse_command_line(app, argc, argv, "fopid-can-probe")) return *code;
-  std::string error;
   fopid::hosted::SocketCan sock;
-  if (const int code =
-          sock.open_or_exit_code(iface, fopid::hosted::OpenOptions{.filters = {}, .timestamps = true, .blocking_send = true}, "fopid-can-probe")) {
-    return code;
-  }
+  if (const int code = fopid::hil::open_bus("fopid-can-probe", iface, sock)) return code;
   if (send->parsed()) {
     for (unsigned k = 0; k < count; ++k) {
       fopid::can::Frame f;
@@ -61,13 +58,8 @@ static int program_main(int argc, char** argv) {
     }
     return 0;
   }
-  std::unique_ptr<fopid::hosted::AtomicFile> out;
-  try {
-    out = std::make_unique<fopid::hosted::AtomicFile>(out_path);
-  } catch (const fopid::hosted::FileError& e) {
-    std::fprintf(stderr, "fopid-can-probe: %s\n", e.what());
-    return 1;
-  }
+  const auto out = fopid::hil::open_log("fopid-can-probe", out_path);
+  if (!out) return 1;
   unsigned got = 0;
   while (got < count) {
     fopid::can::Frame f;

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include <filesystem>
+#include <initializer_list>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -18,13 +19,16 @@
 namespace {
 
 using fopid::hil::LoggedFrame;
-using fopid::hil::test::fresh_results_dir;
-using fopid::hil::test::read_text;
-using fopid::hil::test::run_command;
-using fopid::hil::test::write_text;
+using namespace fopid::hil::test;
 
 const std::string kBin = std::string(FOPID_BINARY_DIR) + "/bin";
 const std::string kSandbox = kBin + "/fopid-vcan-sandbox";
+
+// The sandbox failed with its exit code `code` and said each of `phrases` on stderr.
+void expect_failure(const CommandResult& r, int code, std::initializer_list<const char*> phrases) {
+  EXPECT_EQ(r.exit_code, code) << r.err;
+  for (const char* phrase : phrases) EXPECT_NE(r.err.find(phrase), std::string::npos) << phrase << " not in: " << r.err;
+}
 
 std::vector<LoggedFrame> parse_log(const std::string& path) {
   std::vector<LoggedFrame> frames;
@@ -80,7 +84,7 @@ TEST(VcanSandbox, CandumpRecordsFramesFromCanUtilsAndFromOwnSocketCode) {
       "wait $dump || true\n"
       "echo \"iface=$FOPID_CAN_IFACE sandbox=$FOPID_SANDBOX\"\n";
   write_text(dir + "/script.sh", script);
-  const auto r = run_command("'" + kSandbox + "' --results '" + dir + "' '" + dir + "/script.sh'", dir);
+  const auto r = run_sandboxed(kSandbox, dir);
   ASSERT_EQ(r.exit_code, 0) << "stdout:\n" << r.out << "\nstderr:\n" << r.err;
   EXPECT_NE(r.out.find("iface="), std::string::npos) << r.out;
 
@@ -122,26 +126,22 @@ TEST(VcanSandbox, CandumpRecordsFramesFromCanUtilsAndFromOwnSocketCode) {
 }
 
 TEST(VcanSandbox, ScriptExitCodeAndOutputComeBack) {
-  const std::string dir = fresh_results_dir("sandbox_exit");
-  write_text(dir + "/script.sh",
-             "ip link show \"$FOPID_CAN_IFACE\" | grep -q 'link/can' || exit 3\n"
-             "ip link show \"$FOPID_CAN_IFACE\" | grep -q '[<,]UP[,>]' || exit 4\n"
-             "echo to-stdout; echo to-stderr >&2; exit 7\n");
-  const auto r = run_command("'" + kSandbox + "' --results '" + dir + "' '" + dir + "/script.sh'", dir);
+  const std::string dir = results_dir_with_script(
+      "sandbox_exit",
+      "ip link show \"$FOPID_CAN_IFACE\" | grep -q 'link/can' || exit 3\n"
+      "ip link show \"$FOPID_CAN_IFACE\" | grep -q '[<,]UP[,>]' || exit 4\n"
+      "echo to-stdout; echo to-stderr >&2; exit 7\n");
+  const auto r = run_sandboxed(kSandbox, dir);
   EXPECT_EQ(r.exit_code, 7) << r.err;
   EXPECT_EQ(r.out, "to-stdout\n");
   EXPECT_NE(r.err.find("to-stderr"), std::string::npos);
 }
 
 TEST(VcanSandbox, KernelThatDoesNotBootIsAClearFailure) {
-  const std::string dir = fresh_results_dir("sandbox_noboot");
-  write_text(dir + "/script.sh", "exit 0\n");
+  const std::string dir = results_dir_with_script("sandbox_noboot", "exit 0\n");
   // /bin/false stands in for a UML kernel that dies at once.
-  const auto r = run_command("FOPID_UML_KERNEL=/bin/false '" + kSandbox + "' --mode uml --results '" + dir +
-                                 "' '" + dir + "/script.sh'",
-                             dir);
-  EXPECT_EQ(r.exit_code, 92);
-  EXPECT_NE(r.err.find("UML guest did not boot"), std::string::npos) << r.err;
+  const auto r = run_sandboxed(kSandbox, dir, "--mode uml", "FOPID_UML_KERNEL=/bin/false");
+  expect_failure(r, 92, {"UML guest did not boot"});
 }
 
 // The XSAVE probe, against an independent computation of the same size: the end of the highest
@@ -181,10 +181,8 @@ TEST(VcanSandbox, XsaveProbeReportsTheEnabledStateSize) {
 // Where the probe says UML would panic (simulated with a limit of 0 bytes), auto goes on to
 // QEMU and says why it passed over each backend, on stderr and in timing.env.
 TEST(VcanSandbox, AutoPassesOverUmlWhenTheProbeSaysItWouldPanic) {
-  const std::string dir = fresh_results_dir("sandbox_auto_xsave");
-  write_text(dir + "/script.sh", "echo \"sandbox=$FOPID_SANDBOX\"\n");
-  const auto r = run_command(
-      "FOPID_UML_XSAVE_LIMIT=0 '" + kSandbox + "' --mode auto --results '" + dir + "' '" + dir + "/script.sh'", dir);
+  const std::string dir = results_dir_with_script("sandbox_auto_xsave", "echo \"sandbox=$FOPID_SANDBOX\"\n");
+  const auto r = run_sandboxed(kSandbox, dir, "--mode auto", "FOPID_UML_XSAVE_LIMIT=0");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto env = read_env(dir + "/sandbox/timing.env");
   if (env.at("backend") == "host") {
@@ -205,11 +203,8 @@ TEST(VcanSandbox, AutoPassesOverUmlWhenTheProbeSaysItWouldPanic) {
 }
 
 TEST(VcanSandbox, NoWorkingBackendFailsWith91AndOneLinePerBackend) {
-  const std::string dir = fresh_results_dir("sandbox_none");
-  write_text(dir + "/script.sh", "exit 0\n");
-  const auto r = run_command("FOPID_UML_KERNEL=/nonexistent/linux.uml FOPID_QEMU=/nonexistent/qemu-system-x86_64 '" +
-                                 kSandbox + "' --mode auto --results '" + dir + "' '" + dir + "/script.sh'",
-                             dir);
+  const std::string dir = results_dir_with_script("sandbox_none", "exit 0\n");
+  const auto r = run_sandboxed(kSandbox, dir, "--mode auto", "FOPID_UML_KERNEL=/nonexistent/linux.uml FOPID_QEMU=/nonexistent/qemu-system-x86_64");
   if (r.exit_code == 0) {
     EXPECT_EQ(read_env(dir + "/sandbox/timing.env").at("backend"), "host");  // a kernel with vcan
     return;
@@ -224,13 +219,13 @@ TEST(VcanSandbox, NoWorkingBackendFailsWith91AndOneLinePerBackend) {
 // --- the QEMU backend, asked for by name ---------------------------------------------------
 
 TEST(VcanSandboxQemu, RunsTheScriptWithVcanAndReportsBackend) {
-  const std::string dir = fresh_results_dir("sandbox_qemu_exit");
-  write_text(dir + "/script.sh",
-             "ip link show \"$FOPID_CAN_IFACE\" | grep -q 'link/can' || exit 3\n"
-             "ip link show \"$FOPID_CAN_IFACE\" | grep -q '[<,]UP[,>]' || exit 4\n"
-             "echo \"$FOPID_SANDBOX $FOPID_CAN_IFACE\" > \"$FOPID_RESULTS_DIR/seen.txt\"\n"
-             "echo to-stdout; echo to-stderr >&2; exit 7\n");
-  const auto r = run_command("'" + kSandbox + "' --mode qemu --results '" + dir + "' '" + dir + "/script.sh'", dir);
+  const std::string dir = results_dir_with_script(
+      "sandbox_qemu_exit",
+      "ip link show \"$FOPID_CAN_IFACE\" | grep -q 'link/can' || exit 3\n"
+      "ip link show \"$FOPID_CAN_IFACE\" | grep -q '[<,]UP[,>]' || exit 4\n"
+      "echo \"$FOPID_SANDBOX $FOPID_CAN_IFACE\" > \"$FOPID_RESULTS_DIR/seen.txt\"\n"
+      "echo to-stdout; echo to-stderr >&2; exit 7\n");
+  const auto r = run_sandboxed(kSandbox, dir, "--mode qemu");
   EXPECT_EQ(r.exit_code, 7) << r.err;
   EXPECT_EQ(r.out, "to-stdout\n");
   EXPECT_NE(r.err.find("to-stderr"), std::string::npos);
@@ -265,42 +260,27 @@ std::string fake_kernel_dir(const std::string& dir, const std::string& replace, 
 }
 
 TEST(VcanSandboxQemu, KernelThatDoesNotBootIsAClearFailure) {
-  const std::string dir = fresh_results_dir("sandbox_qemu_noboot");
-  write_text(dir + "/script.sh", "exit 0\n");
+  const std::string dir = results_dir_with_script("sandbox_qemu_noboot", "exit 0\n");
   const std::string k = fake_kernel_dir(dir, "vmlinux", "not a kernel\n");
-  const auto r = run_command("FOPID_QEMU_KERNEL_DIR='" + k + "' '" + kSandbox + "' --mode qemu --timeout 60 --results '" +
-                                 dir + "' '" + dir + "/script.sh'",
-                             dir);
-  EXPECT_EQ(r.exit_code, 92) << r.err;
-  EXPECT_NE(r.err.find("QEMU guest did not boot"), std::string::npos) << r.err;
+  const auto r = run_sandboxed(kSandbox, dir, "--mode qemu --timeout 60", "FOPID_QEMU_KERNEL_DIR='" + k + "'");
+  expect_failure(r, 92, {"QEMU guest did not boot"});
 }
 
 TEST(VcanSandboxQemu, ModuleTheGuestKernelRejectsIsAClearFailure) {
-  const std::string dir = fresh_results_dir("sandbox_qemu_badmodule");
-  write_text(dir + "/script.sh", "exit 0\n");
+  const std::string dir = results_dir_with_script("sandbox_qemu_badmodule", "exit 0\n");
   const std::string k = fake_kernel_dir(dir, "can/vcan.ko", "not a kernel module\n");
-  const auto r = run_command("FOPID_QEMU_KERNEL_DIR='" + k + "' '" + kSandbox + "' --mode qemu --results '" + dir +
-                                 "' '" + dir + "/script.sh'",
-                             dir);
-  EXPECT_EQ(r.exit_code, 93) << r.err;
-  EXPECT_NE(r.err.find("vcan could not be provisioned in the QEMU guest"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("vcan.ko"), std::string::npos) << r.err;
+  const auto r = run_sandboxed(kSandbox, dir, "--mode qemu", "FOPID_QEMU_KERNEL_DIR='" + k + "'");
+  expect_failure(r, 93, {"vcan could not be provisioned in the QEMU guest", "vcan.ko"});
 }
 
 TEST(VcanSandboxQemu, UnpreparedGuestKernelIsAClearFailure) {
-  const std::string dir = fresh_results_dir("sandbox_qemu_nokernel");
-  write_text(dir + "/script.sh", "exit 0\n");
-  const auto r = run_command("FOPID_QEMU_KERNEL_DIR='" + dir + "/none' '" + kSandbox + "' --mode qemu --results '" + dir +
-                                 "' '" + dir + "/script.sh'",
-                             dir);
-  EXPECT_EQ(r.exit_code, 91) << r.err;
-  EXPECT_NE(r.err.find("qemu: the guest kernel is not prepared"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("fopid-guest-kernel install"), std::string::npos) << r.err;
+  const std::string dir = results_dir_with_script("sandbox_qemu_nokernel", "exit 0\n");
+  const auto r = run_sandboxed(kSandbox, dir, "--mode qemu", "FOPID_QEMU_KERNEL_DIR='" + dir + "/none'");
+  expect_failure(r, 91, {"qemu: the guest kernel is not prepared", "fopid-guest-kernel install"});
 }
 
 TEST(VcanSandbox, UmlModuleTheGuestKernelRejectsIsAClearFailure) {
-  const std::string dir = fresh_results_dir("sandbox_badmodule");
-  write_text(dir + "/script.sh", "exit 0\n");
+  const std::string dir = results_dir_with_script("sandbox_badmodule", "exit 0\n");
   // A module tree like Debian's, whose vcan.ko is not a module: the guest init must say so.
   std::string version;
   for (const auto& e : std::filesystem::directory_iterator("/usr/lib/uml/modules")) version = e.path().filename().string();
@@ -312,36 +292,26 @@ TEST(VcanSandbox, UmlModuleTheGuestKernelRejectsIsAClearFailure) {
     std::filesystem::copy_file(real / m, fake / m);
   }
   write_text((fake / "drivers/net/can/vcan.ko").string(), "not a kernel module\n");
-  const auto r = run_command("FOPID_UML_MODULES='" + dir + "/modules' '" + kSandbox + "' --mode uml --results '" + dir +
-                                 "' '" + dir + "/script.sh'",
-                             dir);
+  const auto r = run_sandboxed(kSandbox, dir, "--mode uml", "FOPID_UML_MODULES='" + dir + "/modules'");
   if (run_command("'" + kBin + "/fopid-xsave-probe'", kBin).exit_code == 1) {
     // On this CPU UML 6.1 panics before any module loads: the defined outcome is exit 92, after
     // a warning that names the cause.
-    EXPECT_EQ(r.exit_code, 92) << r.err;
-    EXPECT_NE(r.err.find("XSAVE area is"), std::string::npos) << r.err;
+    expect_failure(r, 92, {"XSAVE area is"});
     return;
   }
-  EXPECT_EQ(r.exit_code, 93) << r.err;
-  EXPECT_NE(r.err.find("vcan could not be provisioned"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("vcan.ko"), std::string::npos) << r.err;
+  expect_failure(r, 93, {"vcan could not be provisioned", "vcan.ko"});
 }
 
 TEST(VcanSandbox, MissingUmlKernelIsAClearFailure) {
-  const std::string dir = fresh_results_dir("sandbox_nokernel");
-  write_text(dir + "/script.sh", "exit 0\n");
-  const auto r = run_command("FOPID_UML_KERNEL=/nonexistent/linux.uml '" + kSandbox + "' --mode uml --results '" +
-                                 dir + "' '" + dir + "/script.sh'",
-                             dir);
-  EXPECT_EQ(r.exit_code, 91);
-  EXPECT_NE(r.err.find("user-mode-linux"), std::string::npos) << r.err;
+  const std::string dir = results_dir_with_script("sandbox_nokernel", "exit 0\n");
+  const auto r = run_sandboxed(kSandbox, dir, "--mode uml", "FOPID_UML_KERNEL=/nonexistent/linux.uml");
+  expect_failure(r, 91, {"user-mode-linux"});
 }
 
 TEST(VcanSandbox, BadUsageIsAClearFailure) {
   const std::string dir = fresh_results_dir("sandbox_usage");
   const auto r = run_command("'" + kSandbox + "' --mode sideways --results '" + dir + "' /dev/null", dir);
-  EXPECT_EQ(r.exit_code, 90);
-  EXPECT_NE(r.err.find("--mode must be"), std::string::npos) << r.err;
+  expect_failure(r, 90, {"--mode must be"});
 }
 
 }  // namespace

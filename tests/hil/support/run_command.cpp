@@ -1,5 +1,7 @@
 #include "tests/hil/support/run_command.hpp"
 
+#include "common/hosted/text_file.hpp"
+
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -9,12 +11,7 @@
 
 namespace fopid::hil::test {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string read_text(const std::string& path) { return hosted::read_text_file(path).value_or(""); }
 
 void write_text(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -33,11 +30,24 @@ CommandResult run_command(const std::string& command, const std::string& scratch
   return r;
 }
 
+CommandResult run_sandboxed(const std::string& sandbox, const std::string& dir, const std::string& options,
+                            const std::string& env) {
+  const std::string command = (env.empty() ? "" : env + " ") + "'" + sandbox + "'" + (options.empty() ? "" : " " + options) +
+                              " --results '" + dir + "' '" + dir + "/script.sh'";
+  return run_command(command, dir);
+}
+
 std::string fresh_results_dir(const std::string& name) {
   const std::filesystem::path dir = std::filesystem::path(FOPID_BINARY_DIR) / "test-results" / "hil" / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
+}
+
+std::string results_dir_with_script(const std::string& name, const std::string& script) {
+  const std::string dir = fresh_results_dir(name);
+  write_text(dir + "/script.sh", script);
+  return dir;
 }
 
 }  // namespace fopid::hil::test

@@ -15,14 +15,9 @@
 #include <sstream>
 #include <string>
 
-namespace fs = std::filesystem;
-
 namespace {
 
-using fopid::test::CliRun;
-using fopid::test::run;
-using fopid::test::scratch;
-using fopid::test::slurp;
+using namespace fopid::test;
 
 std::set<std::string> listing(const fs::path& dir) {
   std::set<std::string> names;
@@ -35,12 +30,11 @@ std::set<std::string> listing(const fs::path& dir) {
 TEST(CliTune, SameSeedByteIdenticalAcrossRunsAndThreads) {
   const fs::path d = scratch();
   const std::string common = " --pop 40 --gen 15 --elite 6 --seed 11 --quiet --out ";
-  const auto a = run("tune --threads 1" + common + (d / "t1a").string());
-  const auto b = run("tune --threads 1" + common + (d / "t1b").string());
-  const auto c = run("tune --threads 2" + common + (d / "t2").string());
-  ASSERT_EQ(a.code, 0) << a.err;
-  ASSERT_EQ(b.code, 0) << b.err;
-  ASSERT_EQ(c.code, 0) << c.err;
+  const auto runs = run_each({"tune --threads 1" + common + (d / "t1a").string(),
+                               "tune --threads 1" + common + (d / "t1b").string(),
+                               "tune --threads 2" + common + (d / "t2").string()});
+  for (const auto& r : runs) ASSERT_EQ(r.code, 0) << r.err;
+  const CliRun& a = runs[0];
   const std::string ref = slurp(d / "t1a" / "pareto.csv");
   EXPECT_GT(ref.size(), 100u);
   EXPECT_EQ(ref, slurp(d / "t1b" / "pareto.csv"));
@@ -133,10 +127,7 @@ TEST(CliTune, BadInputExitsTwoAndLeavesDirUntouched) {
       {"tune --archive 1 --out " + d.string(), "--archive"},
   };
   for (const auto& c : cases) {
-    const auto r = run(c.args);
-    EXPECT_EQ(r.code, 2) << c.args;
-    EXPECT_TRUE(r.out.empty()) << c.args;
-    EXPECT_NE(r.err.find(c.names), std::string::npos) << c.args << " said: " << r.err;
+    expect_usage_error(c.args, c.names);
     EXPECT_EQ(listing(d), before) << c.args;
   }
 }
@@ -148,10 +139,10 @@ TEST(CliTune, DiscreteFrontIsTheDeployedLoopsAndDeterministic) {
   const fs::path d = scratch();
   const std::string common = " --approx discrete --ts 1e-3 --realization float32 --band 0.01,1000 "
                              "--pop 30 --gen 8 --elite 4 --cr 0.2 --seed 3 --quiet --out ";
-  const auto a = run("tune --threads 1" + common + (d / "d1").string());
-  const auto b = run("tune --threads 2" + common + (d / "d2").string());
-  ASSERT_EQ(a.code, 0) << a.err;
-  ASSERT_EQ(b.code, 0) << b.err;
+  for (const auto& r : run_each({"tune --threads 1" + common + (d / "d1").string(),
+                                 "tune --threads 2" + common + (d / "d2").string()})) {
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
   const std::string front = slurp(d / "d1" / "pareto.csv");
   EXPECT_EQ(front, slurp(d / "d2" / "pareto.csv"));
   const auto j = nlohmann::json::parse(slurp(d / "d1" / "run.json"));
@@ -161,42 +152,27 @@ TEST(CliTune, DiscreteFrontIsTheDeployedLoopsAndDeterministic) {
   EXPECT_DOUBLE_EQ(j["config"]["upper_bounds"][3].get<double>(), 1.0);
 
   // Gains of the front into a batch file, evaluated by the analysis command.
-  std::istringstream csv(front);
-  std::string line;
-  std::getline(csv, line);
   std::vector<std::vector<double>> rows;
-  while (std::getline(csv, line)) {
-    std::vector<double> v;
-    std::stringstream ls(line);
-    std::string f;
-    while (std::getline(ls, f, ',')) v.push_back(std::stod(f));
-    rows.push_back(v);
-  }
-  ASSERT_GE(rows.size(), 3u);
   // pareto.csv prints shortest round-trip decimals, so the gains pass through text unchanged.
   std::string batch = "kp,ki,kd,lambda,mu\n";
-  std::istringstream again(front);
-  std::getline(again, line);
-  while (std::getline(again, line)) {
-    std::stringstream ls(line);
-    std::string f;
-    std::vector<std::string> cols;
-    while (std::getline(ls, f, ',')) cols.push_back(f);
+  for (const auto& row : csv_rows(front)) {
+    const auto cols = csv_fields(row);
+    std::vector<double> v;
+    for (const auto& f : cols) v.push_back(std::stod(f));
+    rows.push_back(v);
     batch += cols[2] + "," + cols[3] + "," + cols[4] + "," + cols[5] + "," + cols[6] + "\n";
   }
+  ASSERT_GE(rows.size(), 3u);
   std::ofstream(d / "batch.csv") << batch;
   const auto e = run("evaluate --controller fopid --approx discrete --ts 1e-3 --realization float32 "
                      "--band 0.01,1000 --batch " + (d / "batch.csv").string());
   ASSERT_EQ(e.code, 0) << e.err;
-  std::istringstream out(e.out);
-  std::getline(out, line);
-  EXPECT_EQ(line.substr(0, line.find(",wgc")), "kp,ki,kd,lambda,mu") << line;
+  const std::string header = e.out.substr(0, e.out.find('\n'));
+  EXPECT_EQ(header.substr(0, header.find(",wgc")), "kp,ki,kd,lambda,mu") << header;
   std::size_t k = 0;
-  while (std::getline(out, line) && k < rows.size()) {
-    std::stringstream ls(line);
-    std::string f;
-    std::vector<std::string> cols;
-    while (std::getline(ls, f, ',')) cols.push_back(f);
+  for (const auto& line : csv_rows(e.out)) {
+    if (k >= rows.size()) break;
+    const auto cols = csv_fields(line);
     ASSERT_GE(cols.size(), 7u) << line;
     EXPECT_NEAR(std::stod(cols[5]), rows[k][0], 1e-9 * rows[k][0]) << "row " << k << " wgc";
     EXPECT_NEAR(std::stod(cols[6]), rows[k][1], 1e-9) << "row " << k << " pm";
@@ -222,12 +198,11 @@ TEST(CliStudy, WritesStatisticsAndBoxPlot) {
 TEST(CliTune, DefaultPresetAndPaperPreset) {
   const fs::path d = scratch();
   const std::string small = " --pop 40 --gen 10 --elite 6 --seed 4 --quiet --out ";
-  const auto a = run("tune --threads 1" + small + (d / "pa").string());
-  const auto b = run("tune --threads 2" + small + (d / "pb").string());
-  const auto p = run("tune --preset paper --threads 2" + small + (d / "pp").string());
-  ASSERT_EQ(a.code, 0) << a.err;
-  ASSERT_EQ(b.code, 0) << b.err;
-  ASSERT_EQ(p.code, 0) << p.err;
+  for (const auto& r : run_each({"tune --threads 1" + small + (d / "pa").string(),
+                                 "tune --threads 2" + small + (d / "pb").string(),
+                                 "tune --preset paper --threads 2" + small + (d / "pp").string()})) {
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
   EXPECT_EQ(slurp(d / "pa" / "pareto.csv"), slurp(d / "pb" / "pareto.csv"));
   const auto ja = nlohmann::json::parse(slurp(d / "pa" / "run.json"));
   const auto jp = nlohmann::json::parse(slurp(d / "pp" / "run.json"));
