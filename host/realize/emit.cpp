@@ -6,6 +6,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <regex>
 
 #include "common/hosted/coeff_file.hpp"
 #include "common/hosted/coeff_file_writer.hpp"
@@ -42,15 +43,33 @@ constexpr design::EnumNames<Realization, 3> kRuntimeTypes{{{{Realization::float3
 
 const char* realization_type(Realization r) { return kRuntimeTypes.name(r); }
 
+// Inside a C++ string literal: quotes and backslashes escaped, every byte that is not printable
+// ASCII as an octal escape (a CR or a NUL must not end the literal or the line).
 std::string escape_c(const std::string& s) {
   std::string o;
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') o += '\\';
-    if (ch == '\n') {
+  for (const char ch : s) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      o += '\\';
+      o += ch;
+    } else if (ch == '\n') {
       o += "\\n";
-      continue;
+    } else if (u < 0x20 || u >= 0x7f) {
+      o += fmt::format("\\{:03o}", u);
+    } else {
+      o += ch;
     }
-    o += ch;
+  }
+  return o;
+}
+
+// Inside a // comment: one line of printable ASCII (a CR or LF would end the comment and put
+// the rest of the text into the code; a trailing backslash would splice the next line in).
+std::string comment_text(const std::string& s) {
+  std::string o;
+  for (const char ch : s) {
+    const auto u = static_cast<unsigned char>(ch);
+    o += (u < 0x20 || u >= 0x7f || ch == '\\') ? '?' : ch;
   }
   return o;
 }
@@ -116,10 +135,21 @@ void check_items(const EmitOptions& opt, const std::vector<EmitItem>& items) {
 }  // namespace
 
 bool is_valid_identifier(const std::string& name) {
-  static const std::array<const char*, 24> keywords = {
-      "auto", "break", "case", "char", "class", "const", "default", "delete", "do", "double",
-      "else", "enum", "float", "for", "if", "int", "namespace", "new", "return", "struct",
-      "switch", "template", "void", "while"};
+  // Every C++20 keyword and alternative token (a namespace cannot take one), `main` (a namespace
+  // main at global scope is ill-formed) and the macros of the headers an emitted header includes
+  // (<cstddef>, <cstdint>), which would replace the name before the compiler sees it.
+  static const std::array<const char*, 98> reserved = {
+      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
+      "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
+      "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default",
+      "delete", "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false",
+      "float", "for", "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new",
+      "noexcept", "not", "not_eq", "nullptr", "operator", "or", "or_eq", "private", "protected", "public",
+      "register", "reinterpret_cast", "requires", "return", "short", "signed", "sizeof", "static",
+      "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local", "throw", "true",
+      "try", "typedef", "typeid", "typename", "union", "unsigned", "using", "virtual", "void", "volatile",
+      "wchar_t", "while", "xor", "xor_eq", "main", "NULL", "offsetof", "SIZE_MAX", "PTRDIFF_MIN",
+      "PTRDIFF_MAX"};
   if (name.empty() || name.size() > 64) return false;
   if (!(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_')) return false;
   for (char ch : name) {
@@ -128,7 +158,11 @@ bool is_valid_identifier(const std::string& name) {
   if (name.find("__") != std::string::npos || (name[0] == '_' && name.size() > 1 && std::isupper(static_cast<unsigned char>(name[1])))) {
     return false;  // reserved identifiers
   }
-  return std::none_of(keywords.begin(), keywords.end(), [&](const char* k) { return name == k; });
+  // <cstdint>'s limit and constant macros: INT8_MAX, UINT_LEAST16_MIN, INTMAX_C, SIG_ATOMIC_MAX, ...
+  static const std::regex stdint_macro("(U?INT(8|16|32|64|_LEAST(8|16|32|64)|_FAST(8|16|32|64)|PTR|MAX)?|"
+                                       "SIG_ATOMIC|WCHAR|WINT)_(MAX|MIN|C)|U?INTMAX_C|U?INT(8|16|32|64)_C");
+  if (std::regex_match(name, stdint_macro)) return false;
+  return std::none_of(reserved.begin(), reserved.end(), [&](const char* k) { return name == k; });
 }
 
 void validate_name(const std::string& name) {
@@ -150,7 +184,7 @@ std::string header_text(const EmitOptions& opt, const std::vector<EmitItem>& ite
                    opt.tool_version);
   h += fmt::format("// Realisation {}, Ts = {} s, {} design(s); see {}.json for the design, margins and accuracy.\n",
                    to_string(r), f64_literal(q0.ts_s), items.size(), opt.name);
-  for (const auto& w : opt.warnings) h += "// WARNING (--force): " + w + "\n";
+  for (const auto& w : opt.warnings) h += "// WARNING (--force): " + comment_text(w) + "\n";
   h += "#include \"common/runtime/table.hpp\"\n\n";
   h += fmt::format("namespace {} {{\n\n", opt.name);
   h += fmt::format("inline constexpr ::fopid::runtime::Table<{}, {}> table = {{\n", realization_type(r), items.size());
@@ -160,7 +194,7 @@ std::string header_text(const EmitOptions& opt, const std::vector<EmitItem>& ite
   h += "    {\n";
   for (const auto& it : items) {
     const auto& q = it.quantized;
-    h += fmt::format("        // [{}] {}\n", &it - items.data(), it.label);
+    h += fmt::format("        // [{}] {}\n", &it - items.data(), comment_text(it.label));
     h += fmt::format("        {{{}u,\n         {{\n", q.branches.size());
     for (const auto& b : q.branches) {
       std::vector<std::string> secs;

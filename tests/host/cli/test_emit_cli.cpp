@@ -163,3 +163,54 @@ TEST(CliEmit, WritesThroughALinkAndKeepsTheMode) {
   EXPECT_NE(slurp(tree / "avr.h").find("namespace avr {"), std::string::npos);
   EXPECT_EQ(fs::status(tree / "avr.h").permissions() & fs::perms::all, fs::perms::owner_read | fs::perms::owner_write);
 }
+
+namespace {
+
+// Compiles an emitted header the way a firmware build includes it; true when it compiles.
+bool header_compiles(const fs::path& header) {
+  const fs::path tu = header.parent_path() / "include_it.cpp";
+  std::ofstream(tu) << "#include \"" << header.string() << "\"\nint use() { return 0; }\n";
+  const std::string cmd = "g++ -std=c++17 -fsyntax-only -I '" + std::string(FOPID_SOURCE_DIR) + "' '" + tu.string() +
+                          "' 2>'" + (header.parent_path() / "compile.err").string() + "'";
+  return std::system(cmd.c_str()) == 0;
+}
+
+}  // namespace
+
+// Names that are C++ keywords, alternative tokens, `main` or macros of the included headers
+// would give a header that does not compile: refused with exit 2, nothing written.
+TEST(CliEmit, ANameTheHeaderCouldNotCarryIsRefused) {
+  const fs::path out = scratch() / "names";
+  for (const char* name : {"unsigned", "bool", "true", "this", "and", "not", "typedef", "register", "requires",
+                           "co_await", "char8_t", "NULL", "main", "INT32_MAX", "UINT_FAST8_MIN", "INTMAX_C"}) {
+    expect_rejected("emit " + kB1 + " --ts 0.001 --band 0.01,1000 --name " + name + " --out " + out.string(), "identifier",
+                    out / (std::string(name) + ".h"));
+  }
+  // Near misses are fine, and their headers compile.
+  for (const char* name : {"Main", "unsigned_avr", "bool1", "NULL_design"}) {
+    const CliRun r = run("emit " + kB1 + " --ts 0.001 --band 0.01,1000 --name " + name + " --out " + out.string());
+    ASSERT_EQ(r.code, 0) << name << ": " << r.err;
+    EXPECT_TRUE(header_compiles(out / (std::string(name) + ".h"))) << name << ": " << slurp(out / "compile.err");
+  }
+}
+
+// A pick with a carriage return or other control bytes (a front edited on Windows, a script's
+// stray byte) must not break the header: labels are escaped in strings and made printable in
+// comments.
+TEST(CliEmit, ControlBytesInAPickDoNotBreakTheHeader) {
+  const fs::path out = scratch() / "cr";
+  const fs::path front = scratch() / "pareto_cr.csv";
+  std::ofstream(front) << "kp,ki,kd,lambda,mu,wgc_rad_s,pm_deg\n"
+                       << "0.963224,0.359946,0.281638,0.549116,1.830795,48.9,79.1\n";
+  const CliRun r = run("emit --from " + front.string() + " --pick 'row=1\r' --ts 0.001 --band 0.01,1000 --name cr --out " +
+                       out.string());
+  if (r.code == 2) {
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_FALSE(fs::exists(out / "cr.h"));
+    return;
+  }
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string h = slurp(out / "cr.h");
+  EXPECT_EQ(h.find('\r'), std::string::npos) << "a raw CR in the header";
+  EXPECT_TRUE(header_compiles(out / "cr.h")) << slurp(out / "compile.err");
+}
