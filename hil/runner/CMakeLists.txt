@@ -1,7 +1,8 @@
 # The SIL runner: typed scenario files, the plant process on SocketCAN, the in-process reference
 # (firmware/app as device under test), outputs, orchestration.
 add_library(fopid_hil_runner STATIC scenario.cpp plant_loop.cpp run_report.cpp step_plot.cpp
-  assertions.cpp controller_spec.cpp reference_sim.cpp scenario_batch.cpp robustness_study.cpp)
+  assertions.cpp controller_spec.cpp reference_sim.cpp scenario_batch.cpp robustness_study.cpp
+  metrics_file.cpp)
 target_link_libraries(fopid_hil_runner PUBLIC fopid_hosted fopid_fw_app fopid_hil_plant fopid_hil_faults fopid_hil_can fmt::fmt CLI11::CLI11)
 fopid_warnings(fopid_hil_runner)
 

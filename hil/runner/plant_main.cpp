@@ -14,6 +14,7 @@
 #include "common/hosted/command_line.hpp"
 #include "common/hosted/socketcan.hpp"
 #include "hil/runner/plant_loop.hpp"
+#include "hil/runner/metrics_file.hpp"
 #include "hil/runner/run_report.hpp"
 #include "hil/runner/scenario.hpp"
 

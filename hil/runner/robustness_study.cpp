@@ -6,12 +6,9 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <limits>
-#include <sstream>
 
 #include "common/hosted/atomic_file.hpp"
-#include "hil/runner/run_report.hpp"
+#include "hil/runner/metrics_file.hpp"
 #include "hil/runner/step_plot.hpp"
 
 namespace fopid::hil {
@@ -22,20 +19,6 @@ std::string design_label(const std::string& coeffs) {
   std::string stem = std::filesystem::path(coeffs).stem().string();
   for (auto& c : stem) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return stem;
-}
-
-// A metric the run did not determine is null in metrics.json (NaN in memory).
-bool number(const nlohmann::json& j, const char* key, double& out, std::string& error, const std::string& where) {
-  if (j.contains(key) && j[key].is_null()) {
-    out = std::numeric_limits<double>::quiet_NaN();
-    return true;
-  }
-  if (!j.contains(key) || !j[key].is_number()) {
-    error = where + ": '" + key + "' missing or not a number";
-    return false;
-  }
-  out = j[key].get<double>();
-  return true;
 }
 
 // Metrics that were not reached (NaN) print as "-" in the markdown table.
@@ -51,35 +34,22 @@ bool read_study_rows(const std::vector<Scenario>& scenarios, const std::string& 
   rows.clear();
   for (const auto& s : scenarios) {
     const std::string path = runs_dir + "/" + s.name + "/metrics.json";
-    std::ifstream in(path);
-    if (!in) {
-      error = path + ": missing (did the run of " + s.name + " happen?)";
+    MetricsRecord m;
+    if (!read_metrics_file(path, m, error)) {
+      if (!std::filesystem::exists(path)) error = path + ": missing (did the run of " + s.name + " happen?)";
       return false;
     }
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const auto j = nlohmann::json::parse(ss.str(), nullptr, false);
-    if (!j.is_object() || !j.contains("step") || !j["step"].is_object()) {
-      error = path + ": no step metrics";
+    if (!m.step) {
+      error = path + ": no step metrics (the scenario has no set-point change)";
       return false;
     }
-    StudyRow r;
-    r.scenario = s.name;
-    r.design = design_label(s.coeffs_as_written.empty() ? s.coeffs_path : s.coeffs_as_written);
-    r.gain = s.loop_gain_multiplier;
-    const auto& st = j["step"];
-    if (!number(st, "overshoot_pct", r.overshoot_pct, error, path) ||
-        !number(st, "rise_time_s", r.rise_time_s, error, path) ||
-        !number(st, "settling_time_s", r.settling_time_s, error, path) || !number(st, "iae", r.iae, error, path) ||
-        !number(st, "ss_error_pu", r.ss_error_pu, error, path) || !number(st, "peak_pu", r.peak_pu, error, path)) {
-      return false;
-    }
-    if (!j.contains("field_cmd_pu") || !number(j["field_cmd_pu"], "min", r.cmd_min_pu, error, path) ||
-        !number(j["field_cmd_pu"], "max", r.cmd_max_pu, error, path)) {
-      if (error.empty()) error = path + ": no field_cmd_pu";
-      return false;
-    }
-    r.passed = j.value("passed", false);
+    StudyRow r{.scenario = s.name,
+               .design = design_label(s.coeffs_as_written.empty() ? s.coeffs_path : s.coeffs_as_written),
+               .gain = s.loop_gain_multiplier,
+               .step = *m.step,
+               .cmd_min_pu = m.field_cmd_min_pu,
+               .cmd_max_pu = m.field_cmd_max_pu,
+               .passed = m.passed};
     rows.push_back(r);
   }
   std::stable_sort(rows.begin(), rows.end(), [](const StudyRow& a, const StudyRow& b) {
@@ -96,8 +66,8 @@ std::string study_markdown(const std::vector<StudyRow>& rows) {
       "-----------------------|\n";
   for (const auto& r : rows) {
     s += fmt::format("| {} | {:g} | {:.1f} | {} | {} | {:.3f} | {:.2e} | {:.3f} | {:.2f}..{:.2f} |\n", r.design, r.gain,
-                     r.overshoot_pct, cell(r.rise_time_s, "{:.3f}"), cell(r.settling_time_s, "{:.2f}"), r.iae,
-                     r.ss_error_pu, r.peak_pu, r.cmd_min_pu, r.cmd_max_pu);
+                     r.step.overshoot_pct, cell(r.step.rise_time_s, "{:.3f}"), cell(r.step.settling_time_s, "{:.2f}"), r.step.iae,
+                     r.step.steady_state_error, r.step.peak_value, r.cmd_min_pu, r.cmd_max_pu);
   }
   s += "\n`-`: not reached within the run. Metrics: common/hosted/step_metrics.hpp.\n";
   return s;
@@ -109,7 +79,7 @@ std::string study_csv(const std::vector<StudyRow>& rows) {
       "passed\n";
   for (const auto& r : rows) {
     s += fmt::format("{},{},{:g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{}\n", r.scenario, r.design,
-                     r.gain, r.overshoot_pct, r.rise_time_s, r.settling_time_s, r.iae, r.ss_error_pu, r.peak_pu,
+                     r.gain, r.step.overshoot_pct, r.step.rise_time_s, r.step.settling_time_s, r.step.iae, r.step.steady_state_error, r.step.peak_value,
                      r.cmd_min_pu, r.cmd_max_pu, r.passed ? 1 : 0);
   }
   return s;
@@ -118,9 +88,9 @@ std::string study_csv(const std::vector<StudyRow>& rows) {
 nlohmann::json study_json(const std::vector<StudyRow>& rows) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& r : rows) {
-    a.push_back({{"scenario", r.scenario}, {"design", r.design}, {"gain", r.gain}, {"overshoot_pct", r.overshoot_pct},
-                 {"rise_time_s", r.rise_time_s}, {"settling_time_s", r.settling_time_s}, {"iae", r.iae},
-                 {"ss_error_pu", r.ss_error_pu}, {"peak_pu", r.peak_pu}, {"cmd_min_pu", r.cmd_min_pu},
+    a.push_back({{"scenario", r.scenario}, {"design", r.design}, {"gain", r.gain}, {"overshoot_pct", r.step.overshoot_pct},
+                 {"rise_time_s", r.step.rise_time_s}, {"settling_time_s", r.step.settling_time_s}, {"iae", r.step.iae},
+                 {"ss_error_pu", r.step.steady_state_error}, {"peak_pu", r.step.peak_value}, {"cmd_min_pu", r.cmd_min_pu},
                  {"cmd_max_pu", r.cmd_max_pu}, {"passed", r.passed}});
   }
   return {{"study", "loop-gain robustness (exciter gain multiplier)"}, {"rows", a}};

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "hil/runner/metrics_file.hpp"
 #include "hil/runner/scenario.hpp"
 
 namespace fopid::hil {
@@ -15,12 +16,7 @@ struct StudyRow {
   std::string scenario;
   std::string design;  // label from the coefficient file name: d1.json -> D1
   double gain = 1.0;   // loop-gain multiplier
-  double overshoot_pct = 0.0;
-  double rise_time_s = -1.0;
-  double settling_time_s = -1.0;
-  double iae = 0.0;
-  double ss_error_pu = 0.0;
-  double peak_pu = 0.0;
+  hosted::StepMetrics step;
   double cmd_min_pu = 0.0;
   double cmd_max_pu = 0.0;
   bool passed = false;

@@ -172,66 +172,6 @@ std::vector<AssertionResult> evaluate_assertions(const Scenario& s, const PlantR
   return out;
 }
 
-nlohmann::json metrics_json(const Scenario& s, const PlantRunResult& r, const ScenarioMetrics& m,
-                            const std::vector<AssertionResult>& verdicts) {
-  using nlohmann::json;
-  json j;
-  j["scenario"] = s.name;
-  j["mode"] = s.realtime ? "realtime" : "lockstep";
-  j["ts_s"] = s.ts_s;
-  j["duration_s"] = s.duration_s;
-  j["loop_gain_multiplier"] = s.loop_gain_multiplier;
-  if (m.has_step) {
-    j["step"] = {{"step_time_s", m.step.step_time_s}, {"y0_pu", m.step.y0},
-                 {"reference_pu", m.step.target}, {"overshoot_pct", m.step.overshoot_pct},
-                 {"rise_time_s", m.step.rise_time_s}, {"settling_time_s", m.step.settling_time_s},
-                 {"iae", m.step.iae}, {"itse", m.step.itse}, {"ss_error_pu", m.step.steady_state_error},
-                 {"peak_pu", m.step.peak_value}};
-  } else {
-    j["step"] = nullptr;
-  }
-  const auto& in = r.injected;
-  j["frames"] = {{"measurement_sent", r.measurement_frames_sent},
-                 {"handshake", r.handshake_frames},
-                 {"dropped_by_injection", in.dropped},
-                 {"commands_received", r.ctrl.commands},
-                 {"commands_invalid", r.ctrl.commands_invalid},
-                 {"replies_missing", r.ctrl.replies_missing},
-                 {"kernel_drops", r.kernel_drops},
-                 {"lost_total", in.dropped + r.ctrl.replies_missing + r.kernel_drops}};
-  j["faults_injected"] = {{"dropped", in.dropped}, {"bad_crc", in.corrupted_crc}, {"stale_counter", in.stale},
-                          {"jumped_counter", in.jumped}, {"wrong_dlc", in.wrong_dlc}, {"bad_value", in.bad_value},
-                          {"delayed", in.delayed}, {"flood", in.flood}, {"error_frames", in.error_frames},
-                          {"silent_periods", in.silent_periods}};
-  json changes = json::array();
-  for (const auto& ch : r.ctrl.changes) changes.push_back({{"t_s", ch.t_s}, {"state", state_name(ch.state)}});
-  const auto& c = r.ctrl;
-  j["faults_seen"] = {{"fault_flags", fault_flag_names(c.fault_flags_seen)},
-                      {"state_changes", changes},
-                      {"bad_frames", c.bad_frames},
-                      {"stale_frames", c.stale_frames},
-                      {"missed_frames", c.missed_frames},
-                      {"overruns", c.overruns},
-                      {"error_frames", c.error_frames},
-                      {"timeouts", c.timeouts},
-                      {"rx_dropped", c.rx_dropped}};
-  j["field_cmd_pu"] = {{"min", c.cmd_min_pu}, {"max", c.cmd_max_pu}};
-  if (s.realtime) {
-    j["realtime"] = {{"plant_wakeup_late_p50_us", r.jitter.p50_us}, {"plant_wakeup_late_p99_us", r.jitter.p99_us},
-                     {"plant_wakeup_late_max_us", r.jitter.max_us}, {"missed_deadlines", r.jitter.missed_deadlines},
-                     {"controller_loop_time_max_us", c.loop_time_max_us}, {"note", "reported, not asserted"}};
-  }
-  json va = json::array();
-  bool all = true;
-  for (const auto& v : verdicts) {
-    va.push_back({{"name", v.name}, {"passed", v.passed}, {"detail", v.detail}});
-    all = all && v.passed;
-  }
-  j["assertions"] = va;
-  j["passed"] = all;
-  return j;
-}
-
 std::string trace_csv(const PlantRunResult& r) {
   std::string out =
       "t_s,setpoint_pu,terminal_voltage_pu,measured_pu,field_cmd_pu,applied_field_pu,field_voltage_pu,load_pu,"

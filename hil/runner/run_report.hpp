@@ -1,8 +1,6 @@
 #pragma once
-// The outputs of one scenario: trace.csv, frames.log (candump -L), metrics.json, plus the
-// assertion verdicts. Every file is written to a temporary name and renamed, so a reader never
-// sees half a file.
-#include <nlohmann/json.hpp>
+// The outputs of one scenario: the step metrics and assertion verdicts (saved as metrics.json by
+// hil/runner/metrics_file.hpp), trace.csv and frames.log (candump -L).
 #include <string>
 #include <vector>
 
@@ -27,12 +25,9 @@ struct ScenarioMetrics {
 
 ScenarioMetrics compute_metrics(const Scenario& s, const PlantRunResult& r);
 
-// Evaluates the scenario's "assert" block; unknown assertion keys are reported as failures.
+// Evaluates the scenario's "assert" block (typed and checked when the scenario was read).
 // The field-command bounds are always checked (by default against the plant's field limits).
 std::vector<AssertionResult> evaluate_assertions(const Scenario& s, const PlantRunResult& r, const ScenarioMetrics& m);
-
-nlohmann::json metrics_json(const Scenario& s, const PlantRunResult& r, const ScenarioMetrics& m,
-                            const std::vector<AssertionResult>& verdicts);
 
 std::string trace_csv(const PlantRunResult& r);
 std::string frames_log(const PlantRunResult& r);

@@ -3,15 +3,14 @@
 #include <fmt/format.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "common/hosted/atomic_file.hpp"
 #include "common/hosted/quoting.hpp"
 #include "common/hosted/text_file.hpp"
-#include "hil/runner/run_report.hpp"
+#include "hil/runner/metrics_file.hpp"
 #include "hil/runner/step_plot.hpp"
 
 namespace fs = std::filesystem;
@@ -127,23 +126,22 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
                              "rise_s", "settle_s", "iae", "lost", "failed assertions");
   for (const auto& s : scenarios) {
     const std::string d = opt.out_dir + "/" + s.name;
-    nlohmann::json m = nlohmann::json::parse(read_all(d + "/metrics.json"), nullptr, false);
-    if (m.is_discarded() || !m.is_object()) {
-      error += fmt::format("{}: no metrics.json; plant log: {}; controller log: {}\n", s.name, read_all(d + "/plant.log"),
+    MetricsRecord m;
+    if (std::string why; !read_metrics_file(d + "/metrics.json", m, why)) {
+      error += fmt::format("{}: {}; plant log: {}; controller log: {}\n", s.name, why, read_all(d + "/plant.log"),
                            read_all(d + "/ctrl.log"));
-      result.metrics.emplace_back(nullptr);
       result.passed.push_back(false);
       result.all_passed = false;
       result.table += fmt::format("{:<30} {:>6}  no metrics (see {}/plant.log)\n", s.name, "FAIL", d);
       continue;
     }
     std::string failed;
-    for (const auto& a : m["assertions"]) {
-      if (a["passed"].get<bool>()) continue;
+    for (const auto& a : m.assertions) {
+      if (a.passed) continue;
       if (!failed.empty()) failed += ", ";
-      failed += a["name"].get<std::string>();
+      failed += a.name;
     }
-    const bool passed = m["passed"].get<bool>();
+    const bool passed = m.passed;
     std::string bus_note;
     if (opt.bus_log != BatchOptions::BusLog::none) {
       std::string rc = read_all(d + "/bus_log.rc");
@@ -158,16 +156,14 @@ bool run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::st
       std::string perr;
       if (!plot_trace(d, s.name, perr)) error += perr + "\n";
     }
-    const auto& st = m["step"];
-    auto num = [&](const char* key, const char* f) {
-      // "-": no step in the scenario, or a metric the run does not determine (null)
-      return st.is_null() || st[key].is_null() ? std::string("-") : fmt::format(fmt::runtime(f), st[key].get<double>());
+    // "-": no step in the scenario, or a metric the run does not determine (NaN)
+    const auto num = [&](double hosted::StepMetrics::*metric, const char* f) {
+      return !m.step || std::isnan((*m.step).*metric) ? std::string("-") : fmt::format(fmt::runtime(f), (*m.step).*metric);
     };
     result.table += fmt::format("{:<30} {:>6} {:>10} {:>9} {:>9} {:>9} {:>6}  {}\n", s.name, passed ? "pass" : "FAIL",
-                                num("overshoot_pct", "{:.2f}"), num("rise_time_s", "{:.4f}"),
-                                num("settling_time_s", "{:.4f}"), num("iae", "{:.4f}"),
-                                m["frames"]["lost_total"].get<std::uint64_t>(), failed + bus_note);
-    result.metrics.push_back(m);
+                                num(&hosted::StepMetrics::overshoot_pct, "{:.2f}"), num(&hosted::StepMetrics::rise_time_s, "{:.4f}"),
+                                num(&hosted::StepMetrics::settling_time_s, "{:.4f}"), num(&hosted::StepMetrics::iae, "{:.4f}"),
+                                m.lost_frames, failed + bus_note);
     result.passed.push_back(passed);
     result.all_passed = result.all_passed && passed;
   }

@@ -2,7 +2,6 @@
 // Runs a batch of scenarios in one vcan sandbox (one UML boot serves them all): for each, a
 // recorder logs the whole bus, fopid-ctrl runs the controller and fopid-hil-plant the plant;
 // afterwards the host draws the step plots and collects metrics.json.
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -31,7 +30,6 @@ struct BatchOptions {
 
 struct BatchResult {
   int sandbox_rc = 0;                 // 0, or the sandbox's own failure code (90..99)
-  std::vector<nlohmann::json> metrics;  // per scenario; null when the plant wrote none
   std::vector<bool> passed;
   bool all_passed = false;
   std::string table;                  // human-readable summary

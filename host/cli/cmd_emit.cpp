@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <memory>
 #include <string>
@@ -23,6 +22,7 @@
 #include "host/design/input_error.hpp"
 #include "host/realize/emit.hpp"
 #include "host/realize/evaluate_discrete.hpp"
+#include "host/tune/pareto_csv.hpp"
 
 #ifndef FOPID_VERSION
 #define FOPID_VERSION "unknown"
@@ -53,61 +53,15 @@ struct Candidate {
 
 // The front file: CSV with a header naming at least kp,ki,kd (and lambda,mu for FOPID) and, for
 // knee/pm=/wgc= picks, wgc_rad_s and pm_deg.
-struct FrontRow {
-  std::vector<double> values;
-};
-struct Front {
-  std::vector<std::string> header;
-  std::vector<FrontRow> rows;
-  int col(const std::string& name) const {
-    const auto it = std::find(header.begin(), header.end(), name);
-    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
-  }
-};
+using Front = tune::ParetoTable;
 
-Front read_front(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UsageError(fmt::format("--from: cannot read '{}'", path));
-  Front f;
-  std::string line;
-  if (!std::getline(in, line)) throw UsageError(fmt::format("--from: '{}' is empty", path));
-  f.header = split_csv_line(line);
-  int line_no = 1;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    FrontRow r;
-    for (const auto& field : split_csv_line(line)) {
-      // A front file carries margins that are legitimately not finite (no phase crossover: GM = inf);
-      // those tokens are kept as such, and the gains of the picked row are validated by the design core.
-      if (field.empty() || field == "nan") {
-        r.values.push_back(std::numeric_limits<double>::quiet_NaN());
-      } else if (field == "inf" || field == "-inf") {
-        r.values.push_back(field[0] == '-' ? -std::numeric_limits<double>::infinity()
-                                           : std::numeric_limits<double>::infinity());
-      } else {
-        r.values.push_back(parse_number(field, fmt::format("--from line {}", line_no)));
-      }
-    }
-    if (r.values.size() != f.header.size()) {
-      throw UsageError(fmt::format("--from line {}: {} fields, header has {}", line_no, r.values.size(), f.header.size()));
-    }
-    f.rows.push_back(r);
-  }
-  if (f.rows.empty()) throw UsageError(fmt::format("--from: '{}' has no data rows", path));
-  return f;
-}
-
-// knee: largest distance from the line through the two extremes of the front in (wgc, pm)
-// normalised to [0, 1] each; pm=DEG: among rows with pm >= DEG the highest wgc; wgc=W: among rows
-// with wgc >= W the highest pm; row=K: the K-th data row (1-based).
 std::size_t pick_row(const Front& f, const std::string& pick) {
   const int cw = f.col("wgc_rad_s"), cp = f.col("pm_deg");
   const auto need = [&] {
     if (cw < 0 || cp < 0) throw UsageError("--pick " + pick + " needs columns wgc_rad_s and pm_deg in the front file");
   };
-  const auto w = [&](std::size_t i) { return f.rows[i].values[static_cast<std::size_t>(cw)]; };
-  const auto p = [&](std::size_t i) { return f.rows[i].values[static_cast<std::size_t>(cp)]; };
+  const auto w = [&](std::size_t i) { return f.rows[i][static_cast<std::size_t>(cw)]; };
+  const auto p = [&](std::size_t i) { return f.rows[i][static_cast<std::size_t>(cp)]; };
   std::size_t best = f.rows.size();
   if (pick == "knee") {
     need();
@@ -165,7 +119,7 @@ std::vector<Candidate> candidates(const EmitArgs& a) {
   }
   if (a.from.empty()) throw UsageError("--gains or --from DIR/pareto.csv is required");
   if (a.picks.empty()) throw UsageError("--from needs at least one --pick");
-  const Front f = read_front(a.from);
+  const Front f = tune::read_pareto_csv(a.from);
   std::vector<std::string> names = {"kp", "ki", "kd"};
   if (!pid) names.insert(names.end(), {"lambda", "mu"});
   for (const auto& pick : a.picks) {
@@ -174,7 +128,7 @@ std::vector<Candidate> candidates(const EmitArgs& a) {
     for (const auto& n : names) {
       const int c = f.col(n);
       if (c < 0) throw UsageError(fmt::format("--from: column '{}' missing", n));
-      v.push_back(f.rows[row].values[static_cast<std::size_t>(c)]);
+      v.push_back(f.rows[row][static_cast<std::size_t>(c)]);
     }
     out.push_back({fmt::format("{} (row {})", pick, row + 1), gains_from(v, pid ? design::ControllerKind::pid : design::ControllerKind::fopid, fmt::format("--from row {}", row + 1))});
   }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/hosted/atomic_file.hpp"
+#include "common/hosted/input_file.hpp"
 #include "host/cli/approx_args.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/discrete_options.hpp"
@@ -148,8 +149,8 @@ std::string run_batch(const EvaluateArgs& a, ControllerKind kind, const AvrPlant
     d = to_discrete_options(a.discrete);
     d.accuracy = false;
   }
-  std::ifstream in(a.batch, std::ios::binary);
-  if (!in) throw UsageError(fmt::format("--batch: cannot read '{}'", a.batch));
+  // Read whole, so that a read error is an error and never a batch that silently ends early.
+  std::istringstream in(hosted::read_input_file(a.batch, "batch", "batch file"));
   const std::vector<std::string> want =
       kind == ControllerKind::pid ? std::vector<std::string>{"kp", "ki", "kd"}
                                   : std::vector<std::string>{"kp", "ki", "kd", "lambda", "mu"};
@@ -179,7 +180,7 @@ std::string run_batch(const EvaluateArgs& a, ControllerKind kind, const AvrPlant
       const FopidGains g = gains_from(v, kind, where);
       const EvalReport r = discrete ? realize::evaluate_discrete(g, plant, o, d).report : evaluate(g, plant, o);
       for (const auto& [k, val] : report_scalars(r, o.step)) row += "," + csv_scalar(val);
-      row += ",";
+      row += "," + csv_field(r.not_evaluable.empty() ? "" : "the loop cannot be evaluated: " + r.not_evaluable);
     } catch (const std::exception& e) {
       error = e.what();
       for (std::size_t i = 0; i < columns.size(); ++i) row += ",";
@@ -211,6 +212,7 @@ void run(const EvaluateArgs& a) {
       out = discrete_report(g, plant, o, a.discrete, a.format == "json");
     } else {
       const EvalReport r = evaluate(g, plant, o);
+      if (!r.not_evaluable.empty()) throw UsageError(fmt::format("--gains: the loop cannot be evaluated: {}", r.not_evaluable));
       out = a.format == "json" ? json_report(g, kind, o, r) : text_report(g, kind, o, r);
     }
   }

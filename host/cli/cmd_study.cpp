@@ -45,7 +45,6 @@ void run(const StudyArgs& a) {
   }
   const auto crs = parse_number_list(a.tune.cr, "--cr");
   if (crs.empty()) throw UsageError("--cr: no value given");
-  if (a.seeds < 2) throw UsageError("--seeds must be >= 2 (a rank test needs samples)");
   tune::TuneConfig base;
   for (double cr : crs) base = config_from_args(a.tune, rngs.front(), cr);  // validates every Cr
   check_output_dir(a.tune.out);

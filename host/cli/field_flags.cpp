@@ -13,6 +13,8 @@ std::string flag_of(const std::string& field) {
       {"split_integer", "--no-split"},
       {"!split_integer", "--no-split"},  // a message's "`!split_integer`": the split turned off
       {"gains", "--gains"},
+      {"batch", "--batch"},
+      {"front", "--from"},
       // optim (NSGA-II and front refinement)
       {"population", "--pop"},
       {"generations", "--gen"},
@@ -29,6 +31,7 @@ std::string flag_of(const std::string& field) {
       {"threads", "--threads"},
       {"archive_size", "--archive"},
       {"restarts", "--restarts"},
+      {"seeds", "--seeds"},
       {"discrete", "--approx discrete"},
       {"constraints.max_ms", "--max-ms"},
       {"constraints.min_gm_db", "--min-gm-db"},

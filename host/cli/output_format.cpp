@@ -1,9 +1,9 @@
 #include "host/cli/output_format.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <fmt/format.h>
 
+#include "common/hosted/number_text.hpp"
 #include "host/cli/usage_error.hpp"
 
 namespace fopid::cli {
@@ -22,13 +22,9 @@ double parse_number(std::string_view text, std::string_view what) {
   const std::string_view t = trim(text);
   if (t.empty()) throw UsageError(fmt::format("{}: empty value", what));
   double v = 0.0;
-  const char* first = t.data();
-  if (*first == '+') ++first;  // from_chars rejects a leading '+', users write it
-  const auto [end, ec] = std::from_chars(first, t.data() + t.size(), v);
-  if (ec != std::errc() || end != t.data() + t.size()) {
-    throw UsageError(fmt::format("{}: '{}' is not a number", what, t));
+  if (const std::string why = hosted::real_text_problem(t, v); !why.empty()) {
+    throw UsageError(fmt::format("{}: {}", what, why));
   }
-  if (!std::isfinite(v)) throw UsageError(fmt::format("{}: '{}' is not a finite number", what, t));
   return v;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/hosted/atomic_file.hpp"
+#include "common/hosted/command_line.hpp"
 #include "host/cli/field_flags.hpp"
 #include "host/cli/usage_error.hpp"
 #include "host/design/input_error.hpp"
@@ -13,6 +14,7 @@ namespace fopid::cli {
 
 int run_app(CLI::App& app, int argc, char** argv) {
   const std::string name = app.get_name();
+  hosted::apply_number_rule(app);
   try {
     app.parse(argc, argv);
     return 0;

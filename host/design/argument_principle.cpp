@@ -10,20 +10,33 @@ namespace {
 constexpr double kMaxStepRad = 0.3;
 constexpr int kMaxDepth = 40;
 
+// Evaluations of f one winding count may take: far above the few thousand a resolvable loop
+// needs, far below the 2^40 that a phase that never settles (a NaN on the path) would ask for.
+constexpr long kMaxEvaluations = 1000000;
+
 struct Walker {
   const std::function<std::complex<double>(double)>& f;  // f(t) along the path parameter
   bool resolved = true;
+  bool finite = true;
+  long evaluations = 0;
 
   // phase change from t0 to t1, bisecting until each step turns by less than kMaxStepRad
   double change(double t0, std::complex<double> f0, double t1, std::complex<double> f1,
                 int depth) {
     const std::complex<double> turn = f1 * std::conj(f0);
     const double d = std::atan2(turn.imag(), turn.real());
+    if (!std::isfinite(d)) {
+      // No bisection can unwrap a phase that is not a number.
+      finite = false;
+      resolved = false;
+      return 0.0;
+    }
     if (std::fabs(d) <= kMaxStepRad) return d;
-    if (depth >= kMaxDepth) {
+    if (depth >= kMaxDepth || evaluations >= kMaxEvaluations || !resolved) {
       resolved = false;
       return d;
     }
+    ++evaluations;
     const double tm = 0.5 * (t0 + t1);
     const std::complex<double> fm = f(tm);
     return change(t0, f0, tm, fm, depth + 1) + change(tm, fm, t1, f1, depth + 1);
@@ -93,6 +106,7 @@ WindingResult rhp_zeros_of_one_plus(const LoopAtS& loop_at_s, const FrequencyRes
   }
   r.phase_change_rad = total;
   r.resolved = arc.resolved && axis.resolved;
+  r.finite = arc.finite && axis.finite;
   r.rhp_zero_count = static_cast<int>(std::lround(-total / std::numbers::pi));
   return r;
 }

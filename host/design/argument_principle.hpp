@@ -26,6 +26,7 @@ struct WindingResult {
   double w_hi_rad_s = 0.0;
   double phase_change_rad = 0.0;
   bool resolved = true;  // false when the bisection hit its depth limit (f ~ 0 on the path)
+  bool finite = true;    // false when f was not finite somewhere on the path (then not resolved)
 };
 
 WindingResult rhp_zeros_of_one_plus(const LoopAtS& loop_at_s, const FrequencyResponse& loop_jw,

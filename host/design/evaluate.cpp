@@ -3,6 +3,8 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "host/design/argument_principle.hpp"
 #include "host/design/closed_loop.hpp"
@@ -65,6 +67,16 @@ EvalReport margins_report(const LoopMargins& m, const SensitivityPeak& sp) {
                     .step = std::nullopt};
 }
 
+EvalReport not_evaluable_report(std::string reason) {
+  EvalReport r = margins_report(LoopMargins{.gain_crossovers = {}, .phase_crossovers = {}, .wgc_rad_s = kNaN,
+                                            .pm_deg = kNaN, .wpc_rad_s = kNaN, .gm_db = kNaN, .min_pm_deg = kNaN},
+                                SensitivityPeak{.ms = kNaN, .w_rad_s = kNaN});
+  r.stability_checked = true;
+  r.closed_loop_stable = false;
+  r.not_evaluable = std::move(reason);
+  return r;
+}
+
 EvalReport evaluate(const FopidGains& gains, const AvrPlantParams& plant, const EvalOptions& o) {
   return evaluate(build_controller(gains, o.approx), plant, o);
 }
@@ -91,6 +103,14 @@ EvalReport evaluate(const ControllerModel& c, const AvrPlantParams& plant, const
     ls[i] = lp.loop_sensor;
     wi *= ratio;
   }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(chosen[i].real()) || !std::isfinite(chosen[i].imag()) || !std::isfinite(ls[i].real()) ||
+        !std::isfinite(ls[i].imag())) {
+      return not_evaluable_report(fmt::format("the loop response is not finite at w = {:g} rad/s (a gain too large "
+                                              "for double precision?)",
+                                              w[i]));
+    }
+  }
   const LoopKind kind = o.loop;
   const FrequencyResponse chosen_fn = [&](double x) { return loops_at(c, plant, kind, x).chosen; };
   const FrequencyResponse sensor_fn = [&](double x) {
@@ -113,6 +133,7 @@ EvalReport evaluate(const ControllerModel& c, const AvrPlantParams& plant, const
   if (use_eigen) {
     const ClosedLoopModel cl = closed_loop_model(c, plant);
     const PoleSummary ps = poles_of(cl.a);
+    if (!cl.a.allFinite()) return not_evaluable_report("the closed-loop state matrix is not finite");
     r.stability_method = "eigenvalues";
     r.closed_loop_stable = ps.stable;
     r.rhp_pole_count = ps.rhp_count;
@@ -125,6 +146,7 @@ EvalReport evaluate(const ControllerModel& c, const AvrPlantParams& plant, const
       return c.at(s) * p.forward * p.sensor;
     };
     const WindingResult wr = rhp_zeros_of_one_plus(at_s, sensor_fn, w, ls);
+    if (!wr.finite) return not_evaluable_report("1 + L(s) is not finite on the stability contour");
     r.stability_method = "argument-principle";
     r.rhp_pole_count = wr.rhp_zero_count;
     r.closed_loop_stable = wr.resolved && wr.rhp_zero_count == 0;

@@ -56,11 +56,18 @@ struct EvalReport {
   std::vector<GainCrossover> gain_crossovers;
   std::vector<PhaseCrossover> phase_crossovers;
   std::optional<StepMetrics> step;  // set when requested and the loop is rational and stable
+  // Why the loop could not be evaluated in double precision (a response that overflows, as gains
+  // near 1e308 give); empty when every intermediate was finite. A report with a reason has NaN
+  // margins and an unstable verdict, so an optimiser treats it as an infeasible candidate.
+  std::string not_evaluable = {};
 };
 
 // The report of margins and sensitivity alone (stability not checked, no step), which the
 // evaluations complete.
 EvalReport margins_report(const LoopMargins& margins, const SensitivityPeak& sensitivity);
+
+// The report of a loop that cannot be evaluated: NaN margins, unstable, `reason` in not_evaluable.
+EvalReport not_evaluable_report(std::string reason);
 
 EvalReport evaluate(const FopidGains& gains, const AvrPlantParams& plant, const EvalOptions& options);
 EvalReport evaluate(const ControllerModel& controller, const AvrPlantParams& plant,

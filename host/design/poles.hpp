@@ -11,8 +11,8 @@ namespace fopid::design {
 struct PoleSummary {
   std::vector<std::complex<double>> poles;
   std::complex<double> slowest;  // the pole with the largest real part
-  int rhp_count = 0;             // poles with real part >= 0
-  bool stable = false;
+  int rhp_count = 0;             // poles with real part >= 0 or NaN (a matrix that overflowed)
+  bool stable = false;           // solver converged, every entry finite, every pole in the open LHP
 };
 
 // Scales a in place by D^-1 a D with D a diagonal of powers of two.

@@ -63,13 +63,7 @@ int unstable_eigenvalues(const DiscreteController& rc, const design::AvrPlantPar
   SampledLoopOptions so;
   so.delay_samples = delay;
   so.plant = plant;
-  const ClosedLoop cl = closed_loop(rc, so);
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(cl.A, false);
-  int unstable = 0;
-  for (Eigen::Index k = 0; k < es.eigenvalues().size(); ++k) {
-    if (std::abs(es.eigenvalues()(k)) >= 1.0) ++unstable;
-  }
-  return unstable;
+  return spectrum(closed_loop(rc, so)).unstable;
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 namespace fopid::realize {
 
 inline constexpr int kMaxDelaySamples = 100;
+// 1 MHz: far beyond any AVR controller, and where a double still resolves the pole offsets.
+inline constexpr double kMinSampleTime_s = 1e-6;
 
 struct DiscreteOptions {
   double ts_s = 1e-3;

@@ -86,13 +86,13 @@ DiscreteEvaluation evaluate_discrete(const design::FopidGains& gains, const desi
     so.delay_samples = delay;
     so.plant = plant;
     const ClosedLoop cl = closed_loop(rc, so);
-    const Eigen::EigenSolver<Eigen::MatrixXd> es(cl.A, false);
-    const Eigen::VectorXcd z = es.eigenvalues();
-    int unstable = 0;
-    double best_re = -std::numeric_limits<double>::infinity(), best_im = 0.0, radius = 0.0;
+    const Spectrum spec = spectrum(cl);
+    const Eigen::VectorXcd& z = spec.z;
+    const int unstable = spec.unstable;
+    const double radius = spec.radius;
+    double best_re = spec.trusted ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::quiet_NaN();
+    double best_im = 0.0;
     for (Eigen::Index k = 0; k < z.size(); ++k) {
-      radius = std::max(radius, std::abs(z(k)));
-      if (std::abs(z(k)) >= 1.0) ++unstable;
       if (std::abs(z(k)) == 0.0) continue;  // pure delay states: s = -infinity
       const cd s = std::log(z(k)) / d.ts_s;  // equivalent continuous-time pole
       if (s.real() > best_re) {

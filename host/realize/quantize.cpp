@@ -1,6 +1,11 @@
 #include "host/realize/quantize.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <limits>
+#include <string>
+
 #include "host/design/enum_names.hpp"
 #include "host/design/input_error.hpp"
 
@@ -30,13 +35,25 @@ Mantissa to_mantissa(double x, int e_min, int e_max) {
 
 namespace {
 
+// Narrowing to float32, range-checked: beyond FLT_MAX a cast gives infinity, which no header can
+// hold and no loop survives. Below FLT_MIN the value becomes denormal or zero, which is what the
+// target computes with, so that is kept.
+double to_float32(double x, const std::string& what) {
+  if (!std::isfinite(x) || std::fabs(x) > static_cast<double>(std::numeric_limits<float>::max())) {
+    throw design::InputError("gains", fmt::format("{} = {:g} does not fit float32 (largest magnitude {:g}): the "
+                                                  "`gains` are too large for `realization` float32",
+                                                  what, x, static_cast<double>(std::numeric_limits<float>::max())));
+  }
+  return static_cast<double>(static_cast<float>(x));
+}
+
 StoredSection store(const DeltaSection& s, Realization r) {
   StoredSection o;
   o.integrator = s.integrator;
   if (s.integrator) return o;
   if (r == Realization::float32) {
-    o.dp = static_cast<double>(static_cast<float>(s.dp));
-    o.c = static_cast<double>(static_cast<float>(s.c));
+    o.dp = to_float32(s.dp, "a section pole offset");
+    o.c = to_float32(s.c, "a section coefficient");
   } else if (r == Realization::float64) {
     o.dp = s.dp;
     o.c = s.c;
@@ -72,6 +89,11 @@ QuantizedDesign quantize(const DiscreteController& d, Realization r, const Scali
   if (!std::isfinite(lim.out_min) || !std::isfinite(lim.out_max) || !(lim.out_min < lim.out_max)) {
     throw design::InputError("saturation limits must be finite with out_min < out_max");
   }
+  const double float_max = static_cast<double>(std::numeric_limits<float>::max());
+  if (r == Realization::float32 && (std::fabs(lim.out_min) > float_max || std::fabs(lim.out_max) > float_max)) {
+    throw design::InputError("limits", fmt::format("`limits` [{:g}, {:g}] do not fit float32 (largest magnitude {:g})",
+                                                   lim.out_min, lim.out_max, float_max));
+  }
   QuantizedDesign q;
   q.realization = r;
   q.ts_s = d.ts_s;
@@ -95,7 +117,7 @@ QuantizedDesign quantize(const DiscreteController& d, Realization r, const Scali
     qb.kind = b.kind;
     for (const auto& s : b.sections) qb.stored.push_back(store(s, r));
     if (r == Realization::float32) {
-      qb.stored_gain.value = static_cast<double>(static_cast<float>(b.gain));
+      qb.stored_gain.value = to_float32(b.gain, "branch " + b.name + " gain");
     } else if (r == Realization::float64) {
       qb.stored_gain.value = b.gain;
     } else {

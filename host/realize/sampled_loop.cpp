@@ -1,5 +1,9 @@
 #include "host/realize/sampled_loop.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "common/hosted/zoh.hpp"
@@ -111,10 +115,27 @@ ClosedLoop closed_loop(const DiscreteController& c, const SampledLoopOptions& op
   return cl;
 }
 
-double spectral_radius(const ClosedLoop& cl) {
+Spectrum spectrum(const ClosedLoop& cl) {
+  Spectrum s;
+  const auto n = static_cast<int>(cl.A.rows());
+  s.unstable = n;
+  s.radius = std::numeric_limits<double>::infinity();
+  if (!cl.A.allFinite()) return s;
   const Eigen::EigenSolver<Eigen::MatrixXd> es(cl.A, false);
-  return es.eigenvalues().cwiseAbs().maxCoeff();
+  if (es.info() != Eigen::Success) return s;
+  s.z = es.eigenvalues();
+  s.trusted = true;
+  s.unstable = 0;
+  s.radius = 0.0;
+  for (Eigen::Index k = 0; k < s.z.size(); ++k) {
+    const double r = std::abs(s.z(k));
+    if (!(r < 1.0)) ++s.unstable;
+    s.radius = std::isnan(r) ? std::numeric_limits<double>::infinity() : std::max(s.radius, r);
+  }
+  return s;
 }
+
+double spectral_radius(const ClosedLoop& cl) { return spectrum(cl).radius; }
 
 std::vector<double> step_response(const ClosedLoop& cl, std::size_t n_samples) {
   std::vector<double> y;

@@ -47,7 +47,19 @@ struct ZohPlant {
 };
 ZohPlant zoh_plant(const model::AvrPlantParams& plant, double ts_s);
 
-// Largest |eigenvalue| of the closed-loop matrix (stable iff < 1).
+// The closed loop's eigenvalues and what they say. A matrix with a non-finite entry (a controller
+// whose coefficients overflowed) or an eigen solver that did not converge gives no eigenvalues to
+// trust: every state then counts as unstable and the radius is infinite. A NaN eigenvalue counts
+// as unstable too, never as inside the unit circle.
+struct Spectrum {
+  Eigen::VectorXcd z;     // empty when not trusted
+  bool trusted = false;
+  int unstable = 0;       // |z| >= 1, NaN, or every state when not trusted
+  double radius = 0.0;    // largest |z|; infinity when not trusted
+};
+Spectrum spectrum(const ClosedLoop& cl);
+
+// Largest |eigenvalue| of the closed-loop matrix (stable iff < 1), spectrum(cl).radius.
 double spectral_radius(const ClosedLoop& cl);
 
 // Terminal voltage for a unit reference step, one value per sample, n_samples long.

@@ -7,6 +7,7 @@ add_library(fopid_tune STATIC
   run_json.cpp
   study.cpp
   tune_config.cpp
+  run_budget.cpp
   tune_run.cpp)
 target_include_directories(fopid_tune PUBLIC "${FOPID_SOURCE_ROOT}")
 target_link_libraries(fopid_tune PUBLIC fopid_optim fopid_design fopid_realize nlohmann_json::nlohmann_json fmt::fmt)

@@ -2,7 +2,82 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <limits>
+#include <string_view>
+
+#include "common/hosted/input_error.hpp"
+#include "common/hosted/input_file.hpp"
+#include "common/hosted/number_text.hpp"
+
 namespace fopid::tune {
+
+namespace {
+
+std::string_view trimmed(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+// The writer quotes nothing, so a comma always separates cells.
+std::vector<std::string_view> cells(std::string_view line) {
+  std::vector<std::string_view> out;
+  for (std::size_t from = 0;;) {
+    const std::size_t comma = line.find(',', from);
+    out.push_back(trimmed(line.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from)));
+    if (comma == std::string_view::npos) return out;
+    from = comma + 1;
+  }
+}
+
+}  // namespace
+
+int ParetoTable::col(const std::string& name) const {
+  const auto it = std::find(header.begin(), header.end(), name);
+  return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+}
+
+ParetoTable read_pareto_csv(const std::string& path) {
+  const std::string text = hosted::read_input_file(path, "front", "front file");
+  const auto fail = [&path](std::size_t line_no, const std::string& why) {
+    throw hosted::InputError("front", fmt::format("'{}' line {}: {}", path, line_no, why));
+  };
+  ParetoTable t;
+  std::size_t line_no = 0;
+  for (std::size_t from = 0; from < text.size();) {
+    const std::size_t nl = text.find('\n', from);
+    const std::string_view line =
+        std::string_view(text).substr(from, nl == std::string::npos ? std::string::npos : nl - from);
+    from = nl == std::string::npos ? text.size() : nl + 1;
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
+    if (t.header.empty()) {
+      for (const auto c : cells(line)) t.header.emplace_back(c);
+      continue;
+    }
+    std::vector<double> row;
+    for (const auto c : cells(line)) {
+      constexpr double kInf = std::numeric_limits<double>::infinity();
+      if (c.empty() || c == "nan") {
+        row.push_back(std::numeric_limits<double>::quiet_NaN());
+      } else if (c == "inf" || c == "-inf") {
+        row.push_back(c[0] == '-' ? -kInf : kInf);
+      } else if (double v = 0.0; hosted::real_text_problem(c, v).empty()) {
+        row.push_back(v);
+      } else {
+        fail(line_no, hosted::real_text_problem(c, v));
+      }
+    }
+    if (row.size() != t.header.size()) {
+      fail(line_no, fmt::format("{} fields, the header has {}", row.size(), t.header.size()));
+    }
+    t.rows.push_back(std::move(row));
+  }
+  if (t.header.empty()) throw hosted::InputError("front", fmt::format("'{}' is empty", path));
+  if (t.rows.empty()) throw hosted::InputError("front", fmt::format("'{}' has no data rows", path));
+  return t;
+}
 
 std::string pareto_csv(const std::vector<FrontRow>& front) {
   std::string s = "wgc_rad_s,pm_deg,kp,ki,kd,lambda,mu,closed_loop_stable,gm_db,wpc_rad_s,min_pm_deg,ms\n";

@@ -3,6 +3,7 @@
 //   wgc_rad_s,pm_deg,kp,ki,kd,lambda,mu,closed_loop_stable,gm_db,wpc_rad_s,min_pm_deg,ms
 // (PID rows carry lambda = mu = 1).  Numbers in shortest round-trip form, so equal runs give
 // byte-identical files; a margin that does not exist is written inf (no phase crossover) or nan.
+// The writer and the one reader (what `emit --from` picks a design from) are here.
 #include <string>
 #include <vector>
 
@@ -11,5 +12,19 @@
 namespace fopid::tune {
 
 std::string pareto_csv(const std::vector<FrontRow>& front);
+
+// A front file read back: its header and every row's numbers, in the header's order. inf, -inf,
+// nan and an empty cell are kept as such (margins that do not exist); the gains of a row are
+// judged by whoever uses them.
+struct ParetoTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  int col(const std::string& name) const;  // -1 when the header has no such column
+};
+
+// Throws hosted::InputError("front", "PATH line N: ...") for a file that cannot be read whole, an
+// empty one, a cell that is not a number under common/hosted/number_text.hpp, a row whose length
+// differs from the header's, or no data rows.
+ParetoTable read_pareto_csv(const std::string& path);
 
 }  // namespace fopid::tune

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include "common/hosted/input_error.hpp"
 #include "host/optim/statistics.hpp"
+#include "host/tune/run_budget.hpp"
 #include "host/tune/tune_run.hpp"
 
 namespace fopid::tune {
@@ -12,6 +14,8 @@ std::string arm_label(const StudyArm& arm) { return fmt::format("{} Cr={}", arm.
 StudyResult run_study(const TuneConfig& base, const std::vector<std::string>& rngs,
                       const std::vector<double>& crs, std::size_t seeds,
                       const StudyProgressFn& progress) {
+  if (seeds < 2) throw hosted::InputError("seeds", "`seeds` must be >= 2 (a rank test needs samples)");
+  check_run_budget(base, static_cast<double>(rngs.size() * crs.size()) * static_cast<double>(seeds));
   StudyResult result;
   result.seeds = seeds;
   const std::size_t total = rngs.size() * crs.size() * seeds;

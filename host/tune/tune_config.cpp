@@ -8,6 +8,7 @@
 
 #include "host/design/input_error.hpp"
 #include "host/optim/make_random_source.hpp"
+#include "host/tune/run_budget.hpp"
 #include "host/optim/problem.hpp"
 #include "host/realize/discrete_options.hpp"
 
@@ -120,6 +121,7 @@ void finalise_config(TuneConfig& c) {
   }
   design::validate(c.eval.approx);
   design::validate(c.plant);
+  check_run_budget(c);
 }
 
 }  // namespace fopid::tune

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <tuple>
 
 #include "common/can/avr_codec.hpp"
 #include "common/can/avr_messages.hpp"
@@ -14,6 +15,16 @@ namespace {
 
 using namespace fopid::can;
 using namespace fopid::can::avr;
+
+// Every field, as integers, so that a mismatch prints as numbers and names its position.
+auto fields(const Status& s) {
+  return std::tuple<int, int, int, int, int, int, int>(s.state, s.fault_flags, s.bad_frames, s.stale_frames,
+                                                       s.missed_frames, s.overruns, s.loop_time_us);
+}
+auto fields(const Status2& s) {
+  return std::tuple<int, int, int, int, int, int>(s.active_design, s.loop_time_max_us, s.error_frames, s.tx_failures,
+                                                  s.rx_dropped, s.timeouts);
+}
 
 TEST(Codec, MeasurementLayoutIsLittleEndianAtByte2) {
   // 1.0 pu / 2^-22 = 4194304 = 0x400000 in bytes 2..4, counter 5 in the low nibble of byte 1;
@@ -86,23 +97,12 @@ TEST(Codec, SetPointDesignAndStatusRoundTrip) {
   const Status st_in{3, 0x15, 200, 17, 255, 1, 400};
   Status st{};
   ASSERT_EQ(decode(encode(st_in, 2), st), DecodeStatus::ok);
-  EXPECT_EQ(st.state, 3);
-  EXPECT_EQ(st.fault_flags, 0x15);
-  EXPECT_EQ(st.bad_frames, 200);
-  EXPECT_EQ(st.stale_frames, 17);
-  EXPECT_EQ(st.missed_frames, 255);
-  EXPECT_EQ(st.overruns, 1);
-  EXPECT_EQ(st.loop_time_us, 400);
+  EXPECT_EQ(fields(st), fields(st_in));
 
   const Status2 s2_in{4, 54321, 9, 8, 7, 6};
   Status2 s2{};
   ASSERT_EQ(decode(encode(s2_in, 3), s2), DecodeStatus::ok);
-  EXPECT_EQ(s2.active_design, 4);
-  EXPECT_EQ(s2.loop_time_max_us, 54321);
-  EXPECT_EQ(s2.error_frames, 9);
-  EXPECT_EQ(s2.tx_failures, 8);
-  EXPECT_EQ(s2.rx_dropped, 7);
-  EXPECT_EQ(s2.timeouts, 6);
+  EXPECT_EQ(fields(s2), fields(s2_in));
 }
 
 TEST(Codec, EncodeSaturatesToDbcRange) {
