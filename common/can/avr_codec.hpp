@@ -44,6 +44,18 @@ struct Status2 {
   std::uint8_t timeouts = 0;
 };
 
+// The two halves of a fault record as they are on the wire (fault_report.hpp splits and joins).
+struct FaultReport {
+  std::uint8_t cause = 0;            // FaultCause code, 1..8
+  std::uint32_t pc = 0;
+  std::uint16_t cfsr_mem_bus = 0;    // CFSR bits 0..15
+};
+struct FaultReport2 {
+  std::uint8_t hfsr_flags = 0;       // HFSR's defined bits, mapped as the DBC comment says
+  std::uint32_t lr = 0;
+  std::uint16_t cfsr_usage = 0;      // CFSR bits 16..31
+};
+
 enum class DecodeStatus : std::uint8_t { ok, wrong_id, wrong_length, out_of_range };
 
 namespace detail {
@@ -116,6 +128,23 @@ constexpr Frame encode(const Status2& v, std::uint8_t counter) {
   return f;
 }
 
+constexpr Frame encode(const FaultReport& v, std::uint8_t counter) {
+  Frame f = detail::blank(kFaultReport);
+  raw_set(f, kFrCause, v.cause);
+  raw_set(f, kFrPc, v.pc);
+  raw_set(f, kFrCfsrMemBus, v.cfsr_mem_bus);
+  e2e_protect(f, kFaultReport, counter);
+  return f;
+}
+constexpr Frame encode(const FaultReport2& v, std::uint8_t counter) {
+  Frame f = detail::blank(kFaultReport2);
+  raw_set(f, kF2HfsrFlags, v.hfsr_flags);
+  raw_set(f, kF2Lr, v.lr);
+  raw_set(f, kF2CfsrUsage, v.cfsr_usage);
+  e2e_protect(f, kFaultReport2, counter);
+  return f;
+}
+
 constexpr DecodeStatus decode(const Frame& f, Measurement& out) {
   const DecodeStatus s = detail::precheck(f, kMeasurement);
   if (s == DecodeStatus::ok) out.terminal_voltage_pu = physical_get(f, kMeasTerminalVoltage);
@@ -164,6 +193,26 @@ constexpr DecodeStatus decode(const Frame& f, Status2& out) {
     out.tx_failures = detail::u8(f, kS2TxFailures);
     out.rx_dropped = detail::u8(f, kS2RxDropped);
     out.timeouts = detail::u8(f, kS2Timeouts);
+  }
+  return s;
+}
+
+// 32-bit fields are read as raw integers: a float holds only 24 bits of them.
+constexpr DecodeStatus decode(const Frame& f, FaultReport& out) {
+  const DecodeStatus s = detail::precheck(f, kFaultReport);
+  if (s == DecodeStatus::ok) {
+    out.cause = detail::u8(f, kFrCause);
+    out.pc = raw_get(f, kFrPc);
+    out.cfsr_mem_bus = static_cast<std::uint16_t>(raw_get(f, kFrCfsrMemBus));
+  }
+  return s;
+}
+constexpr DecodeStatus decode(const Frame& f, FaultReport2& out) {
+  const DecodeStatus s = detail::precheck(f, kFaultReport2);
+  if (s == DecodeStatus::ok) {
+    out.hfsr_flags = detail::u8(f, kF2HfsrFlags);
+    out.lr = raw_get(f, kF2Lr);
+    out.cfsr_usage = static_cast<std::uint16_t>(raw_get(f, kF2CfsrUsage));
   }
   return s;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The enumerations carried on the bus, with their names as the DBC gives them: controller state
-// (Cmd_State, St_State: VAL_ tables of avr.dbc) and fault-cause bits (St_FaultFlags, CM_ of avr.dbc).
+// (Cmd_State, St_State: VAL_ tables of avr.dbc), fault-cause bits (St_FaultFlags, CM_ of avr.dbc)
+// and the cause codes of the boot fault report (Fr_Cause: VAL_ table).
 // The application, the harness's reports and the tests name states and faults from here only.
 #include <cstdint>
 
@@ -32,6 +33,27 @@ constexpr const char* fault_flag_name(std::uint8_t bit) {
   constexpr const char* kNames[fault::kBitCount] = {"timeout", "e2e", "out_of_range", "non_finite", "overrun",
                                                     "invalid_config"};
   return bit < fault::kBitCount ? kNames[bit] : nullptr;
+}
+
+// Fr_Cause: what ended the previous run. The board's fault handlers use the same numbers
+// (firmware/board/cortex-m/startup.hpp FaultCause; the board checks them at compile time).
+enum class FaultCause : std::uint8_t {
+  hard_fault = 1,
+  mem_manage = 2,
+  bus_fault = 3,
+  usage_fault = 4,
+  unexpected_irq = 5,
+  pure_virtual = 6,
+  clock_bringup = 7,  // the clock tree did not start (oscillator or PLL did not lock)
+  can_bringup = 8,    // the CAN controller did not leave initialisation mode
+};
+inline constexpr std::uint8_t kFaultCauseMax = 8;
+
+// "HARD_FAULT" .. "CAN_BRINGUP" for 1..8; nullptr for a value the DBC does not define.
+constexpr const char* fault_cause_name(std::uint8_t value) {
+  constexpr const char* kNames[kFaultCauseMax] = {"HARD_FAULT",     "MEM_MANAGE",   "BUS_FAULT",     "USAGE_FAULT",
+                                                  "UNEXPECTED_IRQ", "PURE_VIRTUAL", "CLOCK_BRINGUP", "CAN_BRINGUP"};
+  return value >= 1 && value <= kFaultCauseMax ? kNames[value - 1] : nullptr;
 }
 
 }  // namespace fopid::can::avr

@@ -101,9 +101,42 @@ inline constexpr const SignalSpec& kS2TxFailures = kStatus2Signals[5];
 inline constexpr const SignalSpec& kS2RxDropped = kStatus2Signals[6];
 inline constexpr const SignalSpec& kS2Timeouts = kStatus2Signals[7];
 
+// AVR_FaultReport 0x150 and AVR_FaultReport2 0x151, CTRL -> OPER, once after a reset that followed
+// a recorded fault (event-driven, never periodic). The record (cause, PC, LR, CFSR, HFSR: 136 bits)
+// does not fit one classic frame behind the 12-bit E2E header, so it is split over two messages
+// sent back to back: CFSR in two lossless halves, HFSR as the 4-bit flag set of its three defined
+// bits (common/can/fault_report.hpp joins them again).
+inline constexpr float kU32Max = 4294967295.0f;  // rounds to 2^32 in float; raw values are exact
+inline constexpr SignalSpec kFaultReportSignals[] = {
+    {"Fr_CRC", 0, 8, false, 1.0f, 0.0f, 0.0f, 255.0f, ""},
+    {"Fr_Counter", 8, 4, false, 1.0f, 0.0f, 0.0f, 15.0f, ""},
+    {"Fr_Cause", 12, 4, false, 1.0f, 0.0f, 1.0f, 8.0f, ""},
+    {"Fr_PC", 16, 32, false, 1.0f, 0.0f, 0.0f, kU32Max, ""},
+    {"Fr_CfsrMemBus", 48, 16, false, 1.0f, 0.0f, 0.0f, 65535.0f, ""},
+};
+inline constexpr MessageSpec kFaultReport{"AVR_FaultReport", 0x150, 8, Node::ctrl, Node::oper,
+                                          0, 0x1107, kFaultReportSignals, 5};
+inline constexpr const SignalSpec& kFrCause = kFaultReportSignals[2];
+inline constexpr const SignalSpec& kFrPc = kFaultReportSignals[3];
+inline constexpr const SignalSpec& kFrCfsrMemBus = kFaultReportSignals[4];
+
+inline constexpr SignalSpec kFaultReport2Signals[] = {
+    {"F2_CRC", 0, 8, false, 1.0f, 0.0f, 0.0f, 255.0f, ""},
+    {"F2_Counter", 8, 4, false, 1.0f, 0.0f, 0.0f, 15.0f, ""},
+    {"F2_HfsrFlags", 12, 4, false, 1.0f, 0.0f, 0.0f, 15.0f, ""},
+    {"F2_LR", 16, 32, false, 1.0f, 0.0f, 0.0f, kU32Max, ""},
+    {"F2_CfsrUsage", 48, 16, false, 1.0f, 0.0f, 0.0f, 65535.0f, ""},
+};
+inline constexpr MessageSpec kFaultReport2{"AVR_FaultReport2", 0x151, 8, Node::ctrl, Node::oper,
+                                           0, 0x1108, kFaultReport2Signals, 5};
+inline constexpr const SignalSpec& kF2HfsrFlags = kFaultReport2Signals[2];
+inline constexpr const SignalSpec& kF2Lr = kFaultReport2Signals[3];
+inline constexpr const SignalSpec& kF2CfsrUsage = kFaultReport2Signals[4];
+
 inline constexpr const MessageSpec* kAllMessages[] = {&kMeasurement, &kFieldCommand, &kSetPoint,
-                                                      &kDesignSelect, &kStatus, &kStatus2};
-inline constexpr std::uint8_t kMessageCount = 6;
+                                                      &kDesignSelect, &kStatus,      &kStatus2,
+                                                      &kFaultReport, &kFaultReport2};
+inline constexpr std::uint8_t kMessageCount = 8;
 
 // Every message of this protocol places the E2E header identically.
 inline constexpr std::uint8_t kCrcSignal = 0;

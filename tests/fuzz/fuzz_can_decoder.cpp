@@ -64,13 +64,16 @@ void one_frame(const std::uint8_t* p, std::size_t n, E2eReceiver* rx) {
   roundtrip<DesignSelect>(f, counter);
   roundtrip<Status>(f, counter);
   roundtrip<Status2>(f, counter);
+  roundtrip<FaultReport>(f, counter);
+  roundtrip<FaultReport2>(f, counter);
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   E2eReceiver rx[kMessageCount] = {E2eReceiver(1), E2eReceiver(2), E2eReceiver(3),
-                                   E2eReceiver(4), E2eReceiver(15), E2eReceiver(0)};
+                                   E2eReceiver(4), E2eReceiver(15), E2eReceiver(0),
+                                   E2eReceiver(1), E2eReceiver(1)};
   constexpr std::size_t kRecord = 12;
   for (std::size_t off = 0; off + 3 <= size; off += kRecord) {
     one_frame(data + off, size - off < kRecord ? size - off : kRecord, rx);

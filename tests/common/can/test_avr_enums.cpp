@@ -1,5 +1,6 @@
 // The bus enumerations against avr.dbc itself: state names from the VAL_ tables of Cmd_State and
-// St_State, fault bits from the St_FaultFlags comment.
+// St_State, fault bits from the St_FaultFlags comment, fault-report causes from the VAL_ table of
+// Fr_Cause.
 #include "common/can/avr_enums.hpp"
 
 #include <gtest/gtest.h>
@@ -75,6 +76,20 @@ TEST(AvrEnums, FaultBitsAreTheOnesTheDbcComments) {
   EXPECT_EQ(avr::fault::overrun, 1u << 4);
   EXPECT_EQ(avr::fault::invalid_config, 1u << 5);
   EXPECT_NE(comment.find("measurement timeout"), std::string::npos);
+}
+
+TEST(AvrEnums, FaultCausesAreTheDbcValueTable) {
+  const auto table = value_table(dbc_text(), "Fr_Cause");
+  ASSERT_EQ(table.size(), avr::kFaultCauseMax);
+  for (const auto& [value, name] : table) {
+    ASSERT_NE(avr::fault_cause_name(static_cast<std::uint8_t>(value)), nullptr) << value;
+    EXPECT_EQ(name, avr::fault_cause_name(static_cast<std::uint8_t>(value))) << value;
+  }
+  EXPECT_EQ(avr::fault_cause_name(0), nullptr);
+  EXPECT_EQ(avr::fault_cause_name(avr::kFaultCauseMax + 1), nullptr);
+  EXPECT_STREQ(avr::fault_cause_name(static_cast<std::uint8_t>(avr::FaultCause::usage_fault)), "USAGE_FAULT");
+  EXPECT_STREQ(avr::fault_cause_name(static_cast<std::uint8_t>(avr::FaultCause::clock_bringup)), "CLOCK_BRINGUP");
+  EXPECT_STREQ(avr::fault_cause_name(static_cast<std::uint8_t>(avr::FaultCause::can_bringup)), "CAN_BRINGUP");
 }
 
 }  // namespace

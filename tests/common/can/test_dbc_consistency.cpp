@@ -44,7 +44,7 @@ TEST(DbcConsistency, RepositoryDbcMatchesCodecTables) {
   const auto text = dbc_text();
   ASSERT_FALSE(text.empty());
   const auto dbc = parse_dbc(text);
-  EXPECT_EQ(dbc.messages.size(), 6u);
+  EXPECT_EQ(dbc.messages.size(), 8u);
   const auto d = compare_with_tables(dbc, avr::kAllMessages, avr::kMessageCount);
   EXPECT_TRUE(d.empty()) << joined(d);
 }
@@ -81,6 +81,10 @@ TEST(DbcConsistency, AlteredCopiesOfTheDbcAreRejected) {
        " SG_ Ds_DesignIndex : 16|8@1+ (1,0) [0|15] \"\" CTRL\n SG_ Ds_Spare : 24|8@1+ (1,0) [0|255] \"\" CTRL\n",
        "Ds_Spare: signal in the DBC but not in code"},
       {"renamed signal", "St_Overruns", "St_Overrun", "St_Overruns: signal missing"},
+      {"32-bit length", "Fr_PC : 16|32", "Fr_PC : 16|31", "Fr_PC: length"},
+      {"cause range", "Fr_Cause : 12|4@1+ (1,0) [1|8]", "Fr_Cause : 12|4@1+ (1,0) [0|8]", "Fr_Cause: minimum"},
+      {"report data id", "BA_ \"E2E_DataID\" BO_ 337 4360;", "BA_ \"E2E_DataID\" BO_ 337 4359;",
+       "AVR_FaultReport2: E2E_DataID"},
   };
   const std::string original = dbc_text();
   for (const auto& c : cases) {
