@@ -1,4 +1,5 @@
-// Fault handlers: record what happened, force the safe state, wait for the watchdog reset.
+// Fault handlers and failed bring-up: record what happened, force the safe state, wait for the
+// watchdog reset.
 #include <cstdint>
 
 #include "firmware/board/cortex-m/core_regs.hpp"
@@ -7,6 +8,19 @@
 
 namespace {
 __attribute__((section(".noinit"))) fopid::board::FaultRecord g_fault_record;
+
+// Magic last: a reset while the record is being written leaves none that looks whole.
+void record(std::uint32_t cause, std::uint32_t pc, std::uint32_t lr) {
+  using namespace fopid::board;
+  g_fault_record.cause = cause;
+  g_fault_record.lr = lr;
+  g_fault_record.pc = pc;
+  g_fault_record.cfsr = reg32(core::kScbCfsr);
+  g_fault_record.hfsr = reg32(core::kScbHfsr);
+  g_fault_record.mmfar = reg32(core::kScbMmfar);
+  g_fault_record.bfar = reg32(core::kScbBfar);
+  g_fault_record.magic = kFaultRecordMagic;
+}
 }  // namespace
 
 namespace fopid::board {
@@ -17,6 +31,21 @@ const FaultRecord* take_previous_fault() {
   previous = g_fault_record;
   g_fault_record.magic = 0u;
   return &previous;
+}
+
+// noinline: the return address must be the bring-up code's, not an inlined copy's caller.
+__attribute__((noinline)) void fail_bringup(FaultCause cause) {
+  disable_interrupts();
+  record(cause, static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(__builtin_return_address(0))), 0u);
+  fopid_board_safe_state(cause);
+}
+
+void request_system_reset() {
+  data_sync_barrier();  // outstanding writes (the record) complete before the reset
+  reg32(core::kScbAircr) = core::kAircrVectKey | core::kAircrSysResetReq;
+  data_sync_barrier();
+  for (;;) {
+  }
 }
 
 void enable_fault_exceptions() {
@@ -34,14 +63,7 @@ extern "C" {
 [[noreturn]] __attribute__((used)) void fopid_fault_entry(const std::uint32_t* frame, std::uint32_t cause) {
   using namespace fopid::board;
   disable_interrupts();
-  g_fault_record.cause = cause;
-  g_fault_record.lr = frame[5];
-  g_fault_record.pc = frame[6];
-  g_fault_record.cfsr = reg32(core::kScbCfsr);
-  g_fault_record.hfsr = reg32(core::kScbHfsr);
-  g_fault_record.mmfar = reg32(core::kScbMmfar);
-  g_fault_record.bfar = reg32(core::kScbBfar);
-  g_fault_record.magic = kFaultRecordMagic;
+  record(cause, frame[6], frame[5]);
   fopid_board_safe_state(cause);
 }
 

@@ -24,7 +24,8 @@ void UsageFault_Handler();
 
 namespace fopid::board {
 
-// Cause codes passed to fopid_board_safe_state().
+// Cause codes passed to fopid_board_safe_state() and kept in the record; the bus reports them as
+// Fr_Cause (common/can/avr_enums.hpp FaultCause, same numbers: cortex-m/fault_report.hpp checks).
 enum FaultCause : std::uint32_t {
   kFaultHard = 1,
   kFaultMemManage = 2,
@@ -32,6 +33,8 @@ enum FaultCause : std::uint32_t {
   kFaultUsage = 4,
   kFaultUnexpectedIrq = 5,
   kFaultPureVirtual = 6,
+  kFaultClockBringUp = 7,
+  kFaultCanBringUp = 8,
 };
 
 // What the fault handler saw, kept in .noinit RAM so that it survives the watchdog reset and can
@@ -50,6 +53,14 @@ inline constexpr std::uint32_t kFaultRecordMagic = 0xFA017EC0u;
 
 // The record of the previous run's fault, or nullptr; clears it so it is reported once.
 const FaultRecord* take_previous_fault();
+
+// A bring-up step that failed (clock tree, CAN controller): recorded like a fault, so the next boot
+// reports it, with the caller's return address as PC, LR 0 and CFSR/HFSR as they read now; then
+// the safe state.
+[[noreturn]] void fail_bringup(FaultCause cause);
+
+// SYSRESETREQ (ARMv7-M ARM B3.2.6): a system reset that keeps RAM, hence .noinit.
+[[noreturn]] void request_system_reset();
 
 // MemManage, BusFault and UsageFault get their own handlers (otherwise they escalate to
 // HardFault) and integer division by zero traps instead of returning 0.

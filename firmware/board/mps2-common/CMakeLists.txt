@@ -7,7 +7,9 @@ add_library(fopid_mps2 OBJECT
   "${CMAKE_CURRENT_LIST_DIR}/vectors.cpp"
   "${CMAKE_CURRENT_LIST_DIR}/semihosting.cpp"
   "${CMAKE_CURRENT_LIST_DIR}/stream_io.cpp"
-  "${CMAKE_CURRENT_LIST_DIR}/safe_state.cpp")
+  "${CMAKE_CURRENT_LIST_DIR}/safe_state.cpp"
+  "${CMAKE_CURRENT_LIST_DIR}/boot_count.cpp"
+  "${CMAKE_CURRENT_LIST_DIR}/forced_fault.cpp")
 target_link_libraries(fopid_mps2 PUBLIC fopid_cortex_m fopid_common)
 fopid_warnings(fopid_mps2)
 

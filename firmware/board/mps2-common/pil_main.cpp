@@ -3,15 +3,25 @@
 // instructions of every control step counted with SysTick under -icount shift=0 (counts=, one
 // 32-bit little-endian word per step). The console gets a one-line summary; exit status 0 when
 // the run completed and every output was written.
+// The fault record of the previous boot, if any, goes out once as AVR_FaultReport and
+// AVR_FaultReport2 at t = 0, before the first step, as on the STM32 boards. For the test of that
+// path, fault=undef|undef-escalated makes the first boot of a QEMU run execute an undefined
+// instruction, and boots=N chains N boots by system reset (SYSRESETREQ after a fault or after a
+// finished replay), boot k writing its frames to <out>.<k>.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "common/can/avr_codec.hpp"
 #include "common/runtime/controller.hpp"
 #include "firmware/board/common/app_instance.hpp"
+#include "firmware/board/cortex-m/fault_report.hpp"
 #include "firmware/board/cortex-m/startup.hpp"
+#include "firmware/board/mps2-common/boot_count.hpp"
+#include "firmware/board/mps2-common/forced_fault.hpp"
 #include "firmware/board/mps2-common/instruction_counter.hpp"
+#include "firmware/board/mps2-common/safe_state.hpp"
 #include "firmware/board/mps2-common/semihosting.hpp"
 #include "firmware/board/mps2-common/stream_io.hpp"
 #include "firmware/board/pil/frame_record.hpp"
@@ -36,6 +46,9 @@ char g_cmdline[1024];
 char g_in[320];
 char g_out[320];
 char g_counts_path[320];
+char g_fault_name[32];
+char g_boots_text[12];
+constexpr std::uint32_t kMaxBoots = 9;  // <out>.<k> takes one digit
 
 // Ticks of an empty measurement (two SysTick reads), subtracted from every step.
 std::uint32_t g_overhead_ticks = 0;
@@ -96,6 +109,13 @@ std::size_t measure_law(const pil::FrameRecord* input, std::size_t count) {
 
 void print_stats(const char* label, const std::uint32_t* values, std::size_t n);
 
+// boots=N: 1..kMaxBoots, decimal; 0 for anything else.
+std::uint32_t boots_of(const char* text) {
+  if (text[0] < '1' || text[0] > '9' || text[1] != '\0') return 0;
+  const auto n = static_cast<std::uint32_t>(text[0] - '0');
+  return n <= kMaxBoots ? n : 0;
+}
+
 void print_number(const char* label, std::uint32_t value) {
   char buf[12];
   sh::write0(label);
@@ -119,18 +139,56 @@ void print_stats(const char* label, const std::uint32_t* values, std::size_t n) 
 
 extern "C" [[noreturn]] void fopid_board_main() {
   fopid::board::enable_fault_exceptions();
+  const std::uint32_t boot = mps2::count_boot();
+  // Taken at once and cleared, so the report goes out on this boot only.
+  const fopid::board::FaultRecord* const previous_fault = fopid::board::take_previous_fault();
   if (!sh::command_line(g_cmdline, sizeof g_cmdline) ||
       !mps2::command_line_value(g_cmdline, "in", g_in, sizeof g_in) ||
       !mps2::command_line_value(g_cmdline, "out", g_out, sizeof g_out)) {
-    sh::write0("fopid-pil: usage: arg=in=<records> arg=out=<records> [arg=counts=<u32 per step>]\n");
+    sh::write0("fopid-pil: usage: arg=in=<records> arg=out=<records> [arg=counts=<u32 per step>]"
+               " [arg=fault=undef|undef-escalated] [arg=boots=1..9]\n");
     sh::exit(2);
   }
   const bool want_counts = mps2::command_line_value(g_cmdline, "counts", g_counts_path, sizeof g_counts_path);
+  mps2::ForcedFault fault = mps2::ForcedFault::none;
+  if (mps2::command_line_value(g_cmdline, "fault", g_fault_name, sizeof g_fault_name)) {
+    fault = mps2::forced_fault_of(g_fault_name);
+    if (fault == mps2::ForcedFault::none) {
+      sh::write0("fopid-pil: fault= takes undef or undef-escalated\n");
+      sh::exit(2);
+    }
+  }
+  std::uint32_t boots = 1;
+  if (mps2::command_line_value(g_cmdline, "boots", g_boots_text, sizeof g_boots_text)) {
+    boots = boots_of(g_boots_text);
+    if (boots == 0) {
+      sh::write0("fopid-pil: boots= takes 1..9\n");
+      sh::exit(2);
+    }
+  }
+  if (boots > 1) {
+    const std::size_t len = std::strlen(g_out);
+    if (len + 3 > sizeof g_out) {
+      sh::write0("fopid-pil: out= path too long for the boot suffix\n");
+      sh::exit(2);
+    }
+    g_out[len] = '.';
+    g_out[len + 1] = static_cast<char>('0' + boot);
+    g_out[len + 2] = '\0';
+  }
+  mps2::reset_on_fault(boot < boots);
   const long n = mps2::load_records(g_in, g_input, kInputCapacity);
   if (n < 0) sh::exit(2);
 
   pil::ReplayHal hal(g_input, static_cast<std::size_t>(n), g_output, kOutputCapacity);
   static fopid::board::AppInstance app(hal, fopid::board::board_app_config());
+  if (previous_fault != nullptr) {
+    const fopid::can::avr::FaultReportFrames report = fopid::board::fault_report_frames(*previous_fault);
+    hal.can_transmit(report.first);
+    hal.can_transmit(report.second);
+    sh::write0("fopid-pil: fault report of the previous boot sent\n");
+  }
+  if (boot == 1) mps2::force_fault(fault);
   const std::uint32_t period_us = fopid::board::board_app_config().period_us;
   if (hal.last_input_time_us() / period_us + kTailPeriods >= kStepCapacity) {
     sh::write0("fopid-pil: scenario longer than the image's step capacity\n");
@@ -160,5 +218,7 @@ extern "C" [[noreturn]] void fopid_board_main() {
   print_stats(" app instructions/step", g_counts, steps);
   print_stats(" controller instructions/step", g_law_counts, law_steps);
   sh::write0("\n");
-  sh::exit(hal.dropped_transmits() == 0 ? 0 : 1);
+  if (hal.dropped_transmits() != 0) sh::exit(1);
+  if (boot < boots) fopid::board::request_system_reset();
+  sh::exit(0);
 }

@@ -8,6 +8,7 @@
 #include "common/can/frame.hpp"
 #include "firmware/app/app_state.hpp"
 #include "firmware/board/common/app_instance.hpp"
+#include "firmware/board/cortex-m/fault_report.hpp"
 #include "firmware/board/stm32-common/board_hooks.hpp"
 #include "firmware/board/stm32-common/stm32_hal.hpp"
 
@@ -46,9 +47,15 @@ void fopid_board_app_init(fopid::board::bxcan::Driver& can, fopid::board::Contro
   safe.state = static_cast<std::uint8_t>(fw::State::fault);
   board::g_safe_command_frame = can::avr::encode(safe, 0);
   board::g_safe_command_ready = true;
-  // A previous watchdog reset or fault keeps the field-enable line low until the application
-  // itself reaches RUN again (it starts in INIT/WAIT with the safe command anyway).
-  (void)boot;
+  // The previous run's fault goes out once, before the first control step; take_previous_fault()
+  // has cleared the record, so the next reset sends none unless a new fault is recorded. The
+  // field-enable line stays low until the application reaches RUN (it starts in INIT/WAIT).
+  if (boot.last_fault != nullptr && boot.can_ok) {
+    const can::avr::FaultReportFrames report = board::fault_report_frames(*boot.last_fault);
+    // Three empty mailboxes after start(), sent in request order: both frames are queued.
+    (void)hal.can_transmit(report.first);
+    (void)hal.can_transmit(report.second);
+  }
 }
 
 void fopid_board_control_period(std::uint64_t now_us, bool overran) {

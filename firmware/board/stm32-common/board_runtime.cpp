@@ -38,8 +38,11 @@ extern "C" {
 
   const bxcan::FilterPlan filters = bxcan::plan_filters(kReceiveIds, kReceiveIdCount);
   const bool can_ok = clocks_ok && g_can.start(chip::kTraits.can_500k, filters);
-  fopid_board_app_init(g_can, g_timer, BootReport{watchdog_reset, take_previous_fault(), clocks_ok, can_ok});
-  if (!clocks_ok || !can_ok) fopid_board_safe_state(kFaultUnexpectedIrq);
+  // Taken (and cleared) before a failed bring-up below writes a record of its own.
+  const FaultRecord* const previous_fault = take_previous_fault();
+  fopid_board_app_init(g_can, g_timer, BootReport{watchdog_reset, previous_fault, clocks_ok, can_ok});
+  if (!clocks_ok) fail_bringup(kFaultClockBringUp);
+  if (!can_ok) fail_bringup(kFaultCanBringUp);
 
   iwdg::start();
   // CAN receive preempts the control step (group priority 0 < 1); errors are least urgent.
@@ -66,7 +69,7 @@ void CAN1_SCE_IRQHandler() { g_can.on_status_change_interrupt(); }
   disable_interrupts();
   field_enable(false);
   if (g_safe_command_ready) g_can.force_transmit(g_safe_command_frame);
-  (void)cause;  // recorded by the fault handler in .noinit, reported after the watchdog reset
+  (void)cause;  // recorded in .noinit by the caller, reported after the watchdog reset
   // No watchdog refresh from here on: the IWDG resets the core within its timeout.
   for (;;) {
   }

@@ -56,6 +56,16 @@ target_compile_definitions(test_pil_selftest PRIVATE
   FOPID_QEMU_ARM="${FOPID_QEMU_ARM}" FOPID_FIRMWARE_IMAGES_DIR="${_images}")
 add_dependencies(test_pil_selftest firmware-mps2-an386 firmware-mps2-an385)
 
+# The fault record across a reset (test_pil_fault_report.cpp): forced fault, SYSRESETREQ, the
+# report frames on the next boot only; facts from the image's symbol table and disassembly.
+find_program(FOPID_ARM_NM arm-none-eabi-nm REQUIRED)
+find_program(FOPID_ARM_OBJDUMP arm-none-eabi-objdump REQUIRED)
+fopid_add_gtest(test_pil_fault_report pil test_pil_fault_report.cpp LIBS fopid_common)
+target_compile_definitions(test_pil_fault_report PRIVATE
+  FOPID_QEMU_ARM="${FOPID_QEMU_ARM}" FOPID_FIRMWARE_IMAGES_DIR="${_images}"
+  FOPID_ARM_NM="${FOPID_ARM_NM}" FOPID_ARM_OBJDUMP="${FOPID_ARM_OBJDUMP}")
+add_dependencies(test_pil_fault_report firmware-mps2-an386 firmware-mps2-an385)
+
 # Heap guard: a file calling malloc (or operator new) must fail to link with the image options,
 # naming the allocator; the same file without the call must link (so the failure is the guard's).
 foreach(board mps2-an386 mps2-an385)
