@@ -7,9 +7,7 @@ add_library(fopid_mps2 OBJECT
   "${CMAKE_CURRENT_LIST_DIR}/vectors.cpp"
   "${CMAKE_CURRENT_LIST_DIR}/semihosting.cpp"
   "${CMAKE_CURRENT_LIST_DIR}/stream_io.cpp"
-  "${CMAKE_CURRENT_LIST_DIR}/safe_state.cpp"
-  "${CMAKE_CURRENT_LIST_DIR}/boot_count.cpp"
-  "${CMAKE_CURRENT_LIST_DIR}/forced_fault.cpp")
+  "${CMAKE_CURRENT_LIST_DIR}/safe_state.cpp")
 target_link_libraries(fopid_mps2 PUBLIC fopid_cortex_m fopid_common)
 fopid_warnings(fopid_mps2)
 
@@ -33,7 +31,8 @@ if(TARGET fopid_fw_app AND FOPID_FW_APP_READY AND _tables)
     set(_image ${FOPID_TARGET_BOARD}-pil-${_stem})
     fopid_firmware_image(${_image}
       LINKER_SCRIPT "${FOPID_MPS2_LD}"
-      SOURCES "${CMAKE_CURRENT_LIST_DIR}/pil_main.cpp"
+      SOURCES "${CMAKE_CURRENT_LIST_DIR}/pil_main.cpp" "${CMAKE_CURRENT_LIST_DIR}/forced_fault.cpp"
+              "${CMAKE_CURRENT_LIST_DIR}/boot_count.cpp"
       LIBS fopid_mps2 fopid_fw_app)
     fopid_app_designs(${_image} "${table}")
   endforeach()
