@@ -102,7 +102,7 @@ inline constexpr const SignalSpec& kS2RxDropped = kStatus2Signals[6];
 inline constexpr const SignalSpec& kS2Timeouts = kStatus2Signals[7];
 
 // AVR_FaultReport 0x150 and AVR_FaultReport2 0x151, CTRL -> OPER, once after a reset that followed
-// a recorded fault (event-driven, never periodic). The record (cause, PC, LR, CFSR, HFSR: 136 bits)
+// a recorded fault (event-driven, never periodic). The record (cause, PC, LR, CFSR, HFSR: 132 bits)
 // does not fit one classic frame behind the 12-bit E2E header, so it is split over two messages
 // sent back to back: CFSR in two lossless halves, HFSR as the 4-bit flag set of its three defined
 // bits (common/can/fault_report.hpp joins them again).

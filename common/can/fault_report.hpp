@@ -1,5 +1,5 @@
 #pragma once
-// A fault record on the bus: cause, PC, LR, CFSR and HFSR of the previous run (136 bits) split over
+// A fault record on the bus: cause, PC, LR, CFSR and HFSR of the previous run (132 bits) split over
 // AVR_FaultReport and AVR_FaultReport2 (avr.dbc), and joined again by the receiver. CFSR travels
 // as two unchanged 16-bit halves; HFSR as a 4-bit flag set, because ARMv7-M defines only three of
 // its bits (ARM DDI 0403E B3.2.16: VECTTBL bit 1, FORCED bit 30, DEBUGEVT bit 31). The fourth flag
