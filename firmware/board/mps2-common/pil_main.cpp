@@ -5,9 +5,9 @@
 // the run completed and every output was written.
 // The fault record of the previous boot, if any, goes out once as AVR_FaultReport and
 // AVR_FaultReport2 at t = 0, before the first step, as on the STM32 boards. For the test of that
-// path, fault=undef|undef-escalated makes the first boot of a QEMU run execute an undefined
-// instruction, and boots=N chains N boots by system reset (SYSRESETREQ after a fault or after a
-// finished replay), boot k writing its frames to <out>.<k>.
+// path, fault=undef|undef-escalated|bus|can-bringup makes the first boot of a QEMU run fault
+// (forced_fault.hpp), and boots=N chains N boots by system reset (SYSRESETREQ after a fault or
+// after a finished replay), boot k writing its frames to <out>.<k>.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -146,7 +146,7 @@ extern "C" [[noreturn]] void fopid_board_main() {
       !mps2::command_line_value(g_cmdline, "in", g_in, sizeof g_in) ||
       !mps2::command_line_value(g_cmdline, "out", g_out, sizeof g_out)) {
     sh::write0("fopid-pil: usage: arg=in=<records> arg=out=<records> [arg=counts=<u32 per step>]"
-               " [arg=fault=undef|undef-escalated] [arg=boots=1..9]\n");
+               " [arg=fault=undef|undef-escalated|bus|can-bringup] [arg=boots=1..9]\n");
     sh::exit(2);
   }
   const bool want_counts = mps2::command_line_value(g_cmdline, "counts", g_counts_path, sizeof g_counts_path);
@@ -154,7 +154,7 @@ extern "C" [[noreturn]] void fopid_board_main() {
   if (mps2::command_line_value(g_cmdline, "fault", g_fault_name, sizeof g_fault_name)) {
     fault = mps2::forced_fault_of(g_fault_name);
     if (fault == mps2::ForcedFault::none) {
-      sh::write0("fopid-pil: fault= takes undef or undef-escalated\n");
+      sh::write0("fopid-pil: fault= takes undef, undef-escalated, bus or can-bringup\n");
       sh::exit(2);
     }
   }

@@ -1,11 +1,12 @@
-// The fault record across a reset, in QEMU: the first boot of a run executes an undefined
-// instruction (arg fault=), the fault handler records it in .noinit and the PIL safe state resets
-// the system (SYSRESETREQ, as the watchdog would); the second boot must send AVR_FaultReport and
-// AVR_FaultReport2 before its first control step, and a third boot, reset after a clean run,
-// must send neither. The fields are checked against facts the firmware does not supply: the
-// cause code of the fault kind, the faulting function's address range and the instruction at the
-// reported PC from the ELF (arm-none-eabi-nm, -objdump), the CFSR/HFSR bits the ARMv7-M ARM
-// (DDI 0403E B3.2.15, B3.2.16) defines for that fault.
+// The fault record across a reset, in QEMU: the first boot of a run faults on purpose (arg
+// fault=: an undefined instruction as UsageFault and escalated to HardFault, a read where no
+// device answers, a failed CAN bring-up), the record is kept in .noinit and the PIL safe state
+// resets the system (SYSRESETREQ, as the watchdog would); the second boot must send
+// AVR_FaultReport and AVR_FaultReport2 before its first control step, and a third boot, reset
+// after a clean run, must send neither. The fields are checked against facts the firmware does
+// not supply: the cause code of the fault kind, the faulting function's address range and the
+// instruction at the reported PC from the ELF (arm-none-eabi-nm, -objdump), and the CFSR/HFSR
+// bits the ARMv7-M ARM (DDI 0403E B3.2.15, B3.2.16) defines for that fault.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -34,7 +35,10 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::uint32_t kUndefInstr = 1u << 16;  // CFSR.UNDEFINSTR (UFSR bit 0)
+constexpr std::uint32_t kPreciseErr = 1u << 9;   // CFSR.PRECISERR (BFSR bit 1)
+constexpr std::uint32_t kBfarValid = 1u << 15;   // CFSR.BFARVALID (BFSR bit 7)
 constexpr std::uint32_t kHfsrForced = 1u << 30;  // HFSR.FORCED
+constexpr const char* kForceFault = "_ZN5fopid5board4mps211force_faultENS1_11ForcedFaultE";
 
 std::string shell_output(const std::string& cmd) {
   std::string out;
@@ -108,7 +112,23 @@ struct Case {
   std::uint32_t cfsr;         // the whole CFSR: the first fault of the run, nothing else sticky
   std::uint32_t hfsr;
   const char* console_name;   // the safe state's line
+  // Exception: the function PC lies in, the mnemonic at PC; LR's call goes to that function from
+  // force_fault. Bring-up failure (nullptr): PC is the return address of a call to fail_bringup
+  // in force_fault, LR 0.
+  const char* faulting_function;
+  const char* instruction;
 };
+
+// The 4-byte BL before a return address (Thumb bit set): inside `caller`, calling `callee`.
+void expect_call_before(const std::string& elf, std::uint32_t return_address, const char* caller,
+                        const std::string& callee) {
+  EXPECT_EQ(return_address & 1u, 1u) << std::hex << "0x" << return_address;
+  const std::uint32_t call = (return_address & ~1u) - 4u;
+  EXPECT_TRUE(inside(symbol(elf, caller), call)) << std::hex << "0x" << return_address;
+  const std::string text = instruction_at(elf, call, 4);
+  EXPECT_NE(text.find("bl\t"), std::string::npos) << text;
+  EXPECT_NE(text.find(callee), std::string::npos) << text;
+}
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.image << " fault=" << c.fault; }
 
@@ -167,21 +187,20 @@ TEST_P(PilFaultReport, RecordGoesOutOnceAfterTheReset) {
   EXPECT_EQ(report.cause, static_cast<std::uint8_t>(c.cause));
   EXPECT_EQ(report.cfsr, c.cfsr);
   EXPECT_EQ(report.hfsr, c.hfsr);
-  const Symbol faulting = symbol(elf, "fopid_pil_undefined_instruction");
-  ASSERT_TRUE(faulting.found);
-  EXPECT_TRUE(inside(faulting, report.pc)) << std::hex << "PC 0x" << report.pc << " outside 0x" << faulting.address
-                                           << "+0x" << faulting.size;
-  EXPECT_NE(instruction_at(elf, report.pc).find("udf"), std::string::npos) << instruction_at(elf, report.pc);
-  // Stacked LR: the return address of the call into the faulting function (Thumb bit set). The
-  // call is the caller's last instruction (the callee never returns), so LR may point just past
-  // the caller; the 4-byte BL before it lies inside and names the callee.
-  const Symbol caller = symbol(elf, "_ZN5fopid5board4mps211force_faultENS1_11ForcedFaultE");
-  EXPECT_EQ(report.lr & 1u, 1u);
-  const std::uint32_t call = (report.lr & ~1u) - 4u;
-  EXPECT_TRUE(inside(caller, call)) << std::hex << "LR 0x" << report.lr;
-  const std::string call_text = instruction_at(elf, call, 4);
-  EXPECT_NE(call_text.find("bl"), std::string::npos) << call_text;
-  EXPECT_NE(call_text.find("<fopid_pil_undefined_instruction>"), std::string::npos) << call_text;
+  if (c.faulting_function != nullptr) {
+    const Symbol faulting = symbol(elf, c.faulting_function);
+    ASSERT_TRUE(faulting.found) << c.faulting_function;
+    EXPECT_TRUE(inside(faulting, report.pc)) << std::hex << "PC 0x" << report.pc << " outside 0x" << faulting.address
+                                             << "+0x" << faulting.size;
+    const std::string text = instruction_at(elf, report.pc);
+    EXPECT_NE(text.find(std::string("\t") + c.instruction), std::string::npos) << text;
+    // The callee never returns, so the call may be force_fault's last instruction and LR point
+    // just past it; the BL before LR is what must lie inside.
+    expect_call_before(elf, report.lr, kForceFault, std::string("<") + c.faulting_function + ">");
+  } else {
+    expect_call_before(elf, report.pc, kForceFault, "fail_bringup");
+    EXPECT_EQ(report.lr, 0u);
+  }
 
   // Apart from the report, the boots after the reset ran the same application on the same input.
   ASSERT_EQ(second.size() - 2, third.size());
@@ -197,17 +216,28 @@ std::string case_name(const ::testing::TestParamInfo<Case>& p) {
   return n;
 }
 
+constexpr const char* kUdf = "fopid_pil_undefined_instruction";
+constexpr const char* kLoad = "fopid_pil_bus_error_read";
+
 INSTANTIATE_TEST_SUITE_P(
     Mps2, PilFaultReport,
     ::testing::Values(
         Case{"mps2-an386", "mps2-an386-pil-b1_n5_f32", "undef", avr::FaultCause::usage_fault, kUndefInstr, 0u,
-             "UsageFault"},
+             "UsageFault", kUdf, "udf"},
         Case{"mps2-an386", "mps2-an386-pil-b1_n5_f32", "undef-escalated", avr::FaultCause::hard_fault, kUndefInstr,
-             kHfsrForced, "HardFault"},
+             kHfsrForced, "HardFault", kUdf, "udf"},
+        Case{"mps2-an386", "mps2-an386-pil-b1_n5_f32", "bus", avr::FaultCause::bus_fault, kPreciseErr | kBfarValid,
+             0u, "BusFault", kLoad, "ldr"},
+        Case{"mps2-an386", "mps2-an386-pil-b1_n5_f32", "can-bringup", avr::FaultCause::can_bringup, 0u, 0u,
+             "CAN bring-up", nullptr, nullptr},
         Case{"mps2-an385", "mps2-an385-pil-b1_n5_q31", "undef", avr::FaultCause::usage_fault, kUndefInstr, 0u,
-             "UsageFault"},
+             "UsageFault", kUdf, "udf"},
         Case{"mps2-an385", "mps2-an385-pil-b1_n5_q31", "undef-escalated", avr::FaultCause::hard_fault, kUndefInstr,
-             kHfsrForced, "HardFault"}),
+             kHfsrForced, "HardFault", kUdf, "udf"},
+        Case{"mps2-an385", "mps2-an385-pil-b1_n5_q31", "bus", avr::FaultCause::bus_fault, kPreciseErr | kBfarValid,
+             0u, "BusFault", kLoad, "ldr"},
+        Case{"mps2-an385", "mps2-an385-pil-b1_n5_q31", "can-bringup", avr::FaultCause::can_bringup, 0u, 0u,
+             "CAN bring-up", nullptr, nullptr}),
     case_name);
 
 }  // namespace
