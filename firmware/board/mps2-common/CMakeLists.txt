@@ -31,7 +31,8 @@ if(TARGET fopid_fw_app AND FOPID_FW_APP_READY AND _tables)
     set(_image ${FOPID_TARGET_BOARD}-pil-${_stem})
     fopid_firmware_image(${_image}
       LINKER_SCRIPT "${FOPID_MPS2_LD}"
-      SOURCES "${CMAKE_CURRENT_LIST_DIR}/pil_main.cpp"
+      SOURCES "${CMAKE_CURRENT_LIST_DIR}/pil_main.cpp" "${CMAKE_CURRENT_LIST_DIR}/forced_fault.cpp"
+              "${CMAKE_CURRENT_LIST_DIR}/boot_count.cpp"
       LIBS fopid_mps2 fopid_fw_app)
     fopid_app_designs(${_image} "${table}")
   endforeach()
