@@ -13,6 +13,11 @@ void validate_sample_time(double ts_s) {
   if (!std::isfinite(ts_s) || !(ts_s > 0.0)) {
     throw design::InputError("ts_s", fmt::format("`ts_s` must be a positive sample time in seconds, got {}", ts_s));
   }
+  if (ts_s < kMinSampleTime_s) {
+    throw design::InputError("ts_s", fmt::format("`ts_s` {:g} s is below {:g} s: no controller runs a loop that fast, "
+                                                 "and the discretisation loses its digits there",
+                                                 ts_s, kMinSampleTime_s));
+  }
 }
 
 void validate(const DiscreteOptions& d) {

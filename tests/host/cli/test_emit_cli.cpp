@@ -82,6 +82,10 @@ TEST(CliEmit, BadInputExitsTwoAndWritesNothing) {
   expect_rejected("emit " + kB1 + " --ts -0.001" + tail, "--ts", header);
   expect_rejected("emit " + kB1 + " --ts 0.001 --band 0.01,4000 --name x --out " + out.string(), "Nyquist", header);
   expect_rejected("emit " + kB1 + " --ts 0.001 --realization q15" + tail, "realization", header);
+  // float32 ends at 3.4e38: a gain or a limit beyond it used to give a header with inf.0f.
+  expect_rejected("emit --gains 1e39,0.3,0.2,0.5,1.8 --ts 0.001 --realization float32" + tail, "float32", header);
+  expect_rejected("emit " + kB1 + " --ts 0.001 --realization float32 --limits -1e300,1e300" + tail, "--limits", header);
+  expect_rejected("emit --gains 1e200,0.3,0.2,0.5,1.8 --ts 0.001" + tail, "--gains", header);
   expect_rejected("emit " + kB1 + " --ts 0.001 --name 9x --out " + out.string(), "identifier", fs::path(out / "9x.h"));
   const fs::path front = write_front("pareto.csv", kTwoRowFront);
   expect_rejected("emit --from " + front.string() + " --pick pm=120 --ts 0.001" + tail, "matches no row", header);

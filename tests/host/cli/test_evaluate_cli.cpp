@@ -63,6 +63,26 @@ TEST(CliEvaluate, BadInputExitsTwoWithNamedProblem) {
   expect_usage_error("evaluate --controller pid --gains 1,1,1 --bogus", "--bogus");
   expect_usage_error("evaluate --controller pid", "--gains");
   expect_usage_error("evaluate --controller pid --batch /nonexistent/b.csv", "cannot read");
+  expect_usage_error("evaluate --controller pid --batch /tmp", "--batch");
+  // Gains that overflow the loop response: refused at once (they used to hang the stability test).
+  expect_usage_error("evaluate --controller fopid --gains 1e200,0.3,0.2,0.5,1.8", "cannot be evaluated");
+  expect_usage_error("evaluate --controller pid --gains 1e308,0.3,0.2", "cannot be evaluated");
+  expect_usage_error("evaluate --controller pid --gains 1,0.3,0.2 --approx discrete --ts 1e-300", "--ts");
+}
+
+// In a batch, a row that cannot be evaluated says so in its error column; the other rows stand.
+TEST(CliEvaluate, BatchRowThatOverflowsIsReportedInItsRow) {
+  const fs::path csv = scratch() / "overflow.csv";
+  std::ofstream(csv) << "kp,ki,kd\n1e308,0.3,0.2\n0.124406,0.047737,0.180737\n";
+  const CliRun r = run("evaluate --controller pid --batch " + csv.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string header, bad, good;
+  std::getline(lines, header);
+  std::getline(lines, bad);
+  std::getline(lines, good);
+  EXPECT_NE(bad.find("cannot be evaluated"), std::string::npos) << bad;
+  EXPECT_EQ(good.back(), ',') << "a good row has an empty error column: " << good;
 }
 
 TEST(CliEvaluate, HelpNamesTheOustaloupConvention) {

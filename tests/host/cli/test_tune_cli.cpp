@@ -125,6 +125,16 @@ TEST(CliTune, BadInputExitsTwoAndLeavesDirUntouched) {
       {"tune --approx discrete --max-noise-gain -1 --out " + d.string(), "--max-noise-gain"},
       {"tune --approx discrete --realization q15 --out " + d.string(), "--realization"},
       {"tune --archive 1 --out " + d.string(), "--archive"},
+      // Counts do not wrap or clamp, and a run that could not finish or fit is refused up front.
+      {"tune --gen -1 --out " + d.string(), "--gen: '-1' is negative"},
+      {"tune --pop -1 --out " + d.string(), "--pop: '-1' is negative"},
+      {"tune --seed -5 --out " + d.string(), "--seed: '-5' is negative"},
+      {"tune --seed 18446744073709551616 --out " + d.string(), "beyond the range"},
+      {"tune --pop 100000000 --out " + d.string(), "GB of memory"},
+      {"tune --gen 9223372036854775807 --out " + d.string(), "--gen"},
+      {"study --seeds -1 --out " + d.string(), "--seeds"},
+      {"study --seeds 9223372036854775807 --out " + d.string(), "runs"},
+      {"tune --max-ms 1e309 --out " + d.string(), "beyond the range of a double"},
   };
   for (const auto& c : cases) {
     expect_usage_error(c.args, c.names);

@@ -7,3 +7,4 @@ fopid_add_gtest(test_design_step_response unit test_step_response.cpp LIBS fopid
 fopid_add_gtest(test_design_evaluate unit test_evaluate.cpp LIBS fopid_design Threads::Threads)
 fopid_add_gtest(test_design_golden_section unit test_golden_section.cpp LIBS fopid_design)
 fopid_add_gtest(test_design_enum_names unit test_enum_names.cpp LIBS fopid_design)
+fopid_add_gtest(test_design_poles unit test_poles.cpp LIBS fopid_design)

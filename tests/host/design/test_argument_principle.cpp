@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "host/design/closed_loop.hpp"
 #include "host/design/controller.hpp"
 #include "host/design/plant.hpp"
@@ -76,4 +78,19 @@ TEST(ArgumentPrinciple, ExactFractionalLoopsAgainstWideBandOustaloup) {
   // the set must exercise both outcomes, or the comparison proves nothing
   EXPECT_GE(unstable_seen, 2);
   EXPECT_GE(stable_seen, 2);
+}
+
+// A loop that is NaN on part of the path has no winding number: reported as not finite at once,
+// never bisected to 2^40 evaluations (which is what hung `evaluate --gains 1e200,...`).
+TEST(ArgumentPrinciple, NonFiniteLoopStopsAndSaysSo) {
+  long calls = 0;
+  const auto at_s = [&calls](cd s) {
+    ++calls;
+    return s.imag() > 5.0 ? cd(std::numeric_limits<double>::quiet_NaN(), 0.0) : 1.0 / (s + 1.0);
+  };
+  const auto jw = [&](double w) { return at_s({0.0, w}); };
+  const fd::WindingResult r = fd::rhp_zeros_of_one_plus(at_s, jw);
+  EXPECT_FALSE(r.finite);
+  EXPECT_FALSE(r.resolved);
+  EXPECT_LT(calls, 100000);
 }

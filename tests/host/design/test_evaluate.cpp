@@ -167,3 +167,19 @@ TEST(Stability, ArgumentPrincipleAgreesWithEigenvaluesOnRationalLoops) {
   }
   EXPECT_GE(unstable, 3);
 }
+
+// Gains so large that the loop response overflows double: the report says why, has NaN margins and
+// an unstable verdict (an optimiser's infeasible candidate), and comes back at once.
+TEST(Evaluate, OverflowingGainsAreNotEvaluable) {
+  fd::EvalOptions o;
+  o.stability = true;
+  for (const fd::FopidGains& g : {fd::FopidGains{1e200, 0.3, 0.2, 0.5, 1.8}, fd::FopidGains{1e308, 0.3, 0.2, 1.0, 1.0}}) {
+    const fd::EvalReport r = fd::evaluate(g, fd::AvrPlantParams{}, o);
+    EXPECT_FALSE(r.not_evaluable.empty()) << g.kp;
+    EXPECT_FALSE(r.closed_loop_stable) << g.kp;
+    EXPECT_TRUE(std::isnan(r.wgc_rad_s) && std::isnan(r.pm_deg)) << g.kp;
+  }
+  // Paper-size gains stay evaluable.
+  EXPECT_TRUE(fd::evaluate(fd::FopidGains{0.408042, 0.374094, 0.17736, 0.682778, 1.333686}, fd::AvrPlantParams{}, o)
+                  .not_evaluable.empty());
+}

@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
+#include "common/hosted/input_error.hpp"
+
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -97,5 +101,27 @@ TEST(Quantize, Float32AndQ31MatchFloat64FromJsonSections) {
                     pd.id.c_str(), fr::to_string(real), ts, std::numbers::pi / (2.0 * ts), dev.max_db, dev.max_deg);
       }
     }
+  }
+}
+
+// float32 ends at 3.4e38: a gain beyond it is refused with the field, never stored as infinity.
+TEST(Quantize, Float32OverflowIsRefusedNamingTheGains) {
+  fr::DiscreteController d;
+  d.ts_s = 1e-3;
+  d.branches.push_back(fr::DiscreteBranch{.name = "P", .kind = fr::BranchKind::proportional, .gain = 1e39, .sections = {}});
+  try {
+    (void)fr::quantize(d, fr::Realization::float32, fr::Scaling{}, fr::Limits{});
+    FAIL() << "1e39 accepted as a float32 gain";
+  } catch (const fopid::hosted::InputError& e) {
+    EXPECT_EQ(e.field(), "gains");
+    EXPECT_NE(std::string(e.what()).find("does not fit float32"), std::string::npos) << e.what();
+  }
+  d.branches[0].gain = 3e38;  // below FLT_MAX: stored
+  EXPECT_NO_THROW((void)fr::quantize(d, fr::Realization::float32, fr::Scaling{}, fr::Limits{}));
+  try {
+    (void)fr::quantize(d, fr::Realization::float32, fr::Scaling{}, fr::Limits{.out_min = -1e300, .out_max = 1e300});
+    FAIL() << "limits of 1e300 accepted for float32";
+  } catch (const fopid::hosted::InputError& e) {
+    EXPECT_EQ(e.field(), "limits");
   }
 }
