@@ -1,5 +1,6 @@
 #include "common/hosted/number_text.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <system_error>
@@ -39,8 +40,14 @@ std::string whole_text_problem(std::string_view text, std::int64_t& out) {
   const char* first = text.data();
   const char* const last = text.data() + text.size();
   if (first != last && *first == '+' && last - first > 1 && *(first + 1) != '-') ++first;
+  // Hexadecimal with 0x, as CAN identifiers are written; no sign then.
+  const bool hex = last - first > 2 && first[0] == '0' && (first[1] == 'x' || first[1] == 'X');
+  if (hex) {
+    first += 2;
+    if (std::isxdigit(static_cast<unsigned char>(*first)) == 0) return quoted(text) + " is not a whole number";
+  }
   std::int64_t v = 0;
-  const auto [end, ec] = std::from_chars(first, last, v, 10);
+  const auto [end, ec] = std::from_chars(first, last, v, hex ? 16 : 10);
   if (text.empty() || end != last || ec == std::errc::invalid_argument) {
     return quoted(text) + " is not a whole number";
   }

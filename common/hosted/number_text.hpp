@@ -5,7 +5,8 @@
 //    (beyond double), "1e-400" (below the smallest denormal), "inf" and "nan" are refused here,
 //    not turned into infinity or zero; a denormal such as 4.9e-324 is a number and its meaning is
 //    judged by the option's own range;
-//  - a whole number is decimal and fits in a signed 64-bit integer: "-1" stays -1 for the caller to
+//  - a whole number is decimal, or hexadecimal after 0x (CAN identifiers: 0x1A5), and fits in a
+//    signed 64-bit integer: "-1" stays -1 for the caller to
 //    refuse, never 2^64 - 1, and 2^63 or 2^64 are refused, never clamped to 2^63 - 1. A count
 //    (unsigned) must also be >= 0.
 // Upper bounds of what a number means (a population, a sampling time) are the libraries' concern.

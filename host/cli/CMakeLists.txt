@@ -1,5 +1,5 @@
 # fopid-tune. Shared helpers are a library so tests and other subcommands reuse them.
-add_library(fopid_cli_support STATIC run_app.cpp output_format.cpp output_dir.cpp field_flags.cpp)
+add_library(fopid_cli_support STATIC run_app.cpp output_format.cpp output_dir.cpp field_flags.cpp gains_batch.cpp)
 fopid_warnings(fopid_cli_support)
 target_link_libraries(fopid_cli_support PUBLIC fopid_design fopid_hosted CLI11::CLI11 fmt::fmt)
 

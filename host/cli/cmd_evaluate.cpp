@@ -4,9 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,6 +14,7 @@
 #include "host/cli/commands.hpp"
 #include "host/cli/discrete_options.hpp"
 #include "host/cli/gains_arg.hpp"
+#include "host/cli/gains_batch.hpp"
 #include "host/cli/output_format.hpp"
 #include "host/cli/usage_error.hpp"
 #include "host/design/evaluate.hpp"
@@ -149,42 +148,34 @@ std::string run_batch(const EvaluateArgs& a, ControllerKind kind, const AvrPlant
     d = to_discrete_options(a.discrete);
     d.accuracy = false;
   }
-  // Read whole, so that a read error is an error and never a batch that silently ends early.
-  std::istringstream in(hosted::read_input_file(a.batch, "batch", "batch file"));
   const std::vector<std::string> want =
       kind == ControllerKind::pid ? std::vector<std::string>{"kp", "ki", "kd"}
                                   : std::vector<std::string>{"kp", "ki", "kd", "lambda", "mu"};
-  std::string line;
-  if (!std::getline(in, line)) throw UsageError(fmt::format("--batch: '{}' is empty", a.batch));
-  if (split_csv_line(line) != want) {
-    throw UsageError(fmt::format("--batch: header of '{}' must be '{}' for --controller {}",
-                                 a.batch, fmt::join(want, ","), a.controller));
-  }
+  // Read whole, so that a read error is an error and never a batch that silently ends early.
+  const auto rows = parse_gains_batch(hosted::read_input_file(a.batch, "batch", "batch file"), a.batch, want);
   std::string out = fmt::format("{}", fmt::join(want, ","));
   const NamedScalars columns = report_scalars(EvalReport{}, o.step);
-  for (const auto& [k, v] : columns) out += "," + k;
+  for (const auto& [k, v] : columns) {
+    out += ',';
+    out += k;
+  }
   out += ",error\n";
-  int line_no = 1;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const auto fields = split_csv_line(line);
-    std::vector<std::string> echoed(want.size());
-    for (std::size_t i = 0; i < want.size() && i < fields.size(); ++i) echoed[i] = csv_field(fields[i]);
-    std::string row = fmt::format("{}", fmt::join(echoed, ","));
-    std::string error;
+  for (const BatchRow& b : rows) {
+    std::string row = fmt::format("{}", fmt::join(b.echoed, ","));
     try {
-      const std::string where = fmt::format("line {}", line_no);
-      std::vector<double> v;
-      for (const auto& f : fields) v.push_back(parse_number(f, where));
-      const FopidGains g = gains_from(v, kind, where);
+      if (!b.error.empty()) throw UsageError(b.error);
+      const FopidGains g = gains_from(b.values, kind, fmt::format("line {}", b.line_no));
       const EvalReport r = discrete ? realize::evaluate_discrete(g, plant, o, d).report : evaluate(g, plant, o);
-      for (const auto& [k, val] : report_scalars(r, o.step)) row += "," + csv_scalar(val);
-      row += "," + csv_field(r.not_evaluable.empty() ? "" : "the loop cannot be evaluated: " + r.not_evaluable);
+      for (const auto& [k, val] : report_scalars(r, o.step)) {
+        row += ',';
+        row += csv_scalar(val);
+      }
+      row += ",";
+      if (!r.not_evaluable.empty()) row += csv_field(fmt::format("the loop cannot be evaluated: {}", r.not_evaluable));
     } catch (const std::exception& e) {
-      error = e.what();
       for (std::size_t i = 0; i < columns.size(); ++i) row += ",";
-      row += "," + csv_field(error);
+      row += ',';
+      row += csv_field(e.what());
     }
     out += row + "\n";
   }

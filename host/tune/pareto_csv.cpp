@@ -39,7 +39,10 @@ int ParetoTable::col(const std::string& name) const {
 }
 
 ParetoTable read_pareto_csv(const std::string& path) {
-  const std::string text = hosted::read_input_file(path, "front", "front file");
+  return parse_pareto_csv(hosted::read_input_file(path, "front", "front file"), path);
+}
+
+ParetoTable parse_pareto_csv(const std::string& text, const std::string& path) {
   const auto fail = [&path](std::size_t line_no, const std::string& why) {
     throw hosted::InputError("front", fmt::format("'{}' line {}: {}", path, line_no, why));
   };

@@ -26,5 +26,7 @@ struct ParetoTable {
 // empty one, a cell that is not a number under common/hosted/number_text.hpp, a row whose length
 // differs from the header's, or no data rows.
 ParetoTable read_pareto_csv(const std::string& path);
+// The same on text already read (`path` names it in messages).
+ParetoTable parse_pareto_csv(const std::string& text, const std::string& path);
 
 }  // namespace fopid::tune

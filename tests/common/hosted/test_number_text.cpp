@@ -73,7 +73,13 @@ TEST(NumberText, WholeNumbersFitInSigned64Bits) {
   v = 7;
   EXPECT_NE(whole_text_problem("9223372036854775808", v).find("beyond the range"), std::string::npos);  // 2^63
   EXPECT_NE(whole_text_problem("18446744073709551616", v).find("beyond the range"), std::string::npos);  // 2^64
-  for (const char* t : {"5.0", "1e3", "0x10", " 5", "", "inf", "nan", "4.9e-324"}) {
+  EXPECT_EQ(whole_text_problem("0x1A5", v), "");  // a CAN identifier
+  EXPECT_EQ(v, 0x1A5);
+  EXPECT_EQ(whole_text_problem("0x7fffffffffffffff", v), "");
+  EXPECT_EQ(v, std::numeric_limits<std::int64_t>::max());
+  EXPECT_NE(whole_text_problem("0x8000000000000000", v).find("beyond the range"), std::string::npos);
+  v = 7;
+  for (const char* t : {"5.0", "1e3", "0x", "0x-5", "0xg", " 5", "", "inf", "nan", "4.9e-324"}) {
     EXPECT_NE(whole_text_problem(t, v).find("not a whole number"), std::string::npos) << t;
   }
   EXPECT_EQ(v, 7) << "refused text must not change the value";

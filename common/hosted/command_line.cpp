@@ -1,0 +1,47 @@
+#include "common/hosted/command_line.hpp"
+
+#include <charconv>
+#include <cstdint>
+#include <string>
+
+#include "common/hosted/number_text.hpp"
+
+namespace fopid::hosted {
+
+// transform() puts the rule before the option's own checks (CLI::Range reads the text as CLI11
+// does). GCC 12 reports a possible null std::function when CLI11 moves a Validator into place, a
+// false positive inside CLI11; this file is compiled without -Wnull-dereference (CMakeLists.txt).
+void apply_number_rule(CLI::App& app) {
+  const auto whole = [](bool count) {
+    return [count](std::string& t) {
+      std::int64_t v = 0;
+      std::string why = count ? count_text_problem(t, v) : whole_text_problem(t, v);
+      if (why.empty()) t = std::to_string(v);
+      return why;
+    };
+  };
+  const auto real = [](std::string& t) {
+    double v = 0.0;
+    std::string why = real_text_problem(t, v);
+    if (why.empty()) {
+      char buf[32];
+      const auto r = std::to_chars(buf, buf + sizeof buf, v);
+      t.assign(buf, r.ptr);
+    }
+    return why;
+  };
+  for (CLI::Option* opt : app.get_options()) {
+    const std::string type = opt->get_type_name();
+    const auto starts = [&type](const char* prefix) { return type.rfind(prefix, 0) == 0; };
+    if (starts("UINT")) {
+      opt->transform(CLI::Validator(whole(true), "", "count"));
+    } else if (starts("INT")) {
+      opt->transform(CLI::Validator(whole(false), "", "whole"));
+    } else if (starts("FLOAT")) {
+      opt->transform(CLI::Validator(real, "", "real"));
+    }
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) apply_number_rule(*sub);
+}
+
+}  // namespace fopid::hosted

@@ -1,0 +1,60 @@
+// The number rule in front of CLI11: the value an option holds is the rule's reading of the text,
+// worked out here by hand (CLI11 alone reads "010" as octal 8 and "-1" as 2^64 - 1).
+#include "common/hosted/command_line.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <string>
+
+namespace {
+
+struct Parsed {
+  bool ok;
+  std::size_t count;
+  std::int64_t whole;
+  double real;
+};
+
+Parsed parse(const std::string& flag, const std::string& text) {
+  CLI::App app{"t"};
+  auto* sub = app.add_subcommand("sub");  // the rule reaches subcommands too
+  Parsed p{false, 7, 7, 7.0};
+  sub->add_option("--count", p.count);
+  sub->add_option("--whole", p.whole);
+  sub->add_option("--real", p.real);
+  fopid::hosted::apply_number_rule(app);
+  const std::string arg = flag + "=" + text;
+  const char* argv[] = {"t", "sub", arg.c_str()};
+  try {
+    app.parse(3, argv);
+    p.ok = true;
+  } catch (const CLI::ParseError&) {
+  }
+  return p;
+}
+
+TEST(CommandLine, LeadingZerosAreDecimalAndHexNeedsItsPrefix) {
+  EXPECT_EQ(parse("--count", "010").count, 10u);
+  EXPECT_EQ(parse("--whole", "-010").whole, -10);
+  EXPECT_EQ(parse("--count", "0x1A5").count, 0x1A5u);
+  EXPECT_EQ(parse("--count", "+5").count, 5u);
+  EXPECT_EQ(parse("--real", "+0.5").real, 0.5);
+  EXPECT_EQ(parse("--real", "010.5").real, 10.5);
+}
+
+TEST(CommandLine, NoWrapNoClampNoInfinity) {
+  EXPECT_FALSE(parse("--count", "-1").ok);
+  EXPECT_FALSE(parse("--count", "18446744073709551616").ok);
+  EXPECT_FALSE(parse("--count", "18446744073709551615").ok);
+  EXPECT_FALSE(parse("--whole", "9223372036854775808").ok);
+  EXPECT_FALSE(parse("--real", "1e309").ok);
+  EXPECT_FALSE(parse("--real", "inf").ok);
+  EXPECT_FALSE(parse("--real", "nan").ok);
+  EXPECT_FALSE(parse("--real", "0x1p3").ok);
+  const Parsed big = parse("--whole", "9223372036854775807");
+  ASSERT_TRUE(big.ok);
+  EXPECT_EQ(big.whole, INT64_MAX);
+}
+
+}  // namespace
