@@ -7,8 +7,8 @@ add_dependencies(test_cli_emit fopid-tune)
 fopid_add_gtest(test_cli_simulate cli test_simulate_cli.cpp LIBS fopid_hosted)
 add_dependencies(test_cli_simulate fopid-tune)
 fopid_add_gtest(test_field_flags unit test_field_flags.cpp LIBS fopid_cli_support)
-# Generated from each subcommand's --help: every numeric option at the edges of the number line.
+# Generated from each command's --help (fopid-tune subcommands, fopid-ctrl): every numeric option at the edges.
 add_test(NAME every_numeric_option_at_its_edges
          COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/check_edge_values.py" "${CMAKE_BINARY_DIR}/bin"
-                 "${CMAKE_BINARY_DIR}/test-results/edge-values")
+                 "${CMAKE_BINARY_DIR}/test-results/edge-values" "${FOPID_SOURCE_ROOT}")
 set_tests_properties(every_numeric_option_at_its_edges PROPERTIES LABELS cli TIMEOUT 900)

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Every numeric option of every fopid-tune subcommand at the edges of the number line.
+"""Every numeric option of every fopid-tune subcommand, and of fopid-ctrl, at the edges of the
+number line.
 
 The options are read from each subcommand's --help (CLI11 prints INT, UINT or FLOAT after the
 flag), so an option added later is covered without editing this file; the comma-separated number
@@ -7,7 +8,7 @@ lists (--gains, --band, --limits, --bounds, ...) get the edge value in their fir
 value must end within TIMEOUT_S seconds with exit 0 or 2; on exit 2 nothing is on stdout, the
 reason is on stderr, and the output path the command was given does not exist afterwards.
 
-usage: check_edge_values.py BIN_DIR WORK_DIR
+usage: check_edge_values.py BIN_DIR WORK_DIR SOURCE_DIR
 """
 import concurrent.futures
 import os
@@ -20,8 +21,10 @@ TIMEOUT_S = 30
 EDGES = ["-1", "0", "-0", "4.9e-324", "1e308", "-1e308", "1e309", "inf", "nan",
          "9223372036854775808", "18446744073709551616", "9" * (100 * 1024)]
 
-# A quick, valid run of each subcommand; OUT is the path it writes.
+# A quick, valid run of each command; OUT is the path it writes, COEFFS a valid coefficient file.
+# fopid-ctrl runs with --check: the arguments and the file are judged exactly as for a run.
 BASE = {
+    ("fopid-ctrl", None): ["--can", "vcan0", "--coeffs", "COEFFS", "--mode", "lockstep", "--check", "--stats", "OUT"],
     "evaluate": ["--controller", "pid", "--gains", "1,0.3,0.2", "-o", "OUT"],
     "tune": ["--controller", "pid", "--pop", "8", "--gen", "1", "--elite", "2", "--refine", "0", "--archive", "0",
              "--no-corners", "--threads", "1", "--quiet", "--out", "OUT"],
@@ -35,8 +38,13 @@ LISTS = {"--gains": "{},0.3,0.2", "--band": "{},100", "--limits": "{},5", "--fie
          "--bounds": "0,{},0,10,0,10", "--refine-sigma": "{},0.002", "--cr": "{}", "--step": "0.1:{}"}
 
 
-def numeric_options(binary, sub):
-    text = subprocess.run([binary, sub, "--help"], capture_output=True, text=True, timeout=TIMEOUT_S).stdout
+def command(bin_dir, key):
+    program, sub = key if isinstance(key, tuple) else ("fopid-tune", key)
+    return [os.path.join(bin_dir, program)] + ([sub] if sub else [])
+
+
+def numeric_options(cmd):
+    text = subprocess.run(cmd + ["--help"], capture_output=True, timeout=TIMEOUT_S).stdout.decode(errors="replace")
     found = []
     for m in re.finditer(r"^\s+(?:-\w,)?(--[\w-]+)(?:,!--[\w-]+)?\s+(\S+)", text, re.M):
         flag, kind = m.group(1), m.group(2)
@@ -58,13 +66,14 @@ def with_option(base, flag, value):
     return args + [flag, value]
 
 
-def one_case(binary, work, sub, flag, pattern, edge, n):
-    out = os.path.join(work, f"{sub}{n}", "out")
+def one_case(bin_dir, work, coeffs, key, flag, pattern, edge, n):
+    out = os.path.join(work, f"case{n}", "out")
     os.makedirs(os.path.dirname(out), exist_ok=True)
-    args = [a.replace("OUT", out) for a in with_option(BASE[sub], flag, pattern.format(edge))]
-    shown = f"{sub} {flag} {pattern.format(edge if len(edge) < 30 else '9...(100 kB)')}"
+    args = [a.replace("OUT", out).replace("COEFFS", coeffs) for a in with_option(BASE[key], flag, pattern.format(edge))]
+    cmd = command(bin_dir, key)
+    shown = f"{' '.join(os.path.basename(c) for c in cmd)} {flag} {pattern.format(edge if len(edge) < 30 else '9...(100 kB)')}"
     try:
-        r = subprocess.run([binary, sub] + args, capture_output=True, timeout=TIMEOUT_S)
+        r = subprocess.run(cmd + args, capture_output=True, timeout=TIMEOUT_S)
     except subprocess.TimeoutExpired:
         return f"{shown}: did not end within {TIMEOUT_S} s"
     problems = []
@@ -82,21 +91,22 @@ def one_case(binary, work, sub, flag, pattern, edge, n):
 
 
 def main():
-    bin_dir, work = sys.argv[1], sys.argv[2]
-    binary = os.path.join(bin_dir, "fopid-tune")
+    bin_dir, work, source = sys.argv[1], sys.argv[2], sys.argv[3]
+    coeffs = os.path.join(source, "firmware", "board", "default-design", "avr_default_f32.json")
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     cases = []
-    for sub in BASE:
-        opts = numeric_options(binary, sub)
+    for key in BASE:
+        opts = numeric_options(command(bin_dir, key))
+        name = " ".join(os.path.basename(c) for c in command(bin_dir, key))
         if len(opts) < 3:
-            print(f"{sub}: only {len(opts)} numeric options found in --help; the parser is out of date")
+            print(f"{name}: only {len(opts)} numeric options found in --help; the parser is out of date")
             return 1
-        print(f"{sub}: {len(opts)} numeric options: {' '.join(f for f, _ in opts)}")
-        cases += [(sub, f, p, e) for f, p in opts for e in EDGES]
+        print(f"{name}: {len(opts)} numeric options: {' '.join(f for f, _ in opts)}")
+        cases += [(key, f, p, e) for f, p in opts for e in EDGES]
     failures = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
-        for res in pool.map(lambda ic: one_case(binary, work, *ic[1], ic[0]), enumerate(cases)):
+        for res in pool.map(lambda ic: one_case(bin_dir, work, coeffs, *ic[1], ic[0]), enumerate(cases)):
             if res:
                 failures.append(res)
     print(f"{len(cases)} runs, {len(failures)} failures")
