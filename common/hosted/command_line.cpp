@@ -1,6 +1,7 @@
 #include "common/hosted/command_line.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -20,13 +21,15 @@ void apply_number_rule(CLI::App& app) {
       return why;
     };
   };
+  // A real is handed over in hexadecimal, which CLI11's strtold reads exactly; in decimal it reads
+  // through long double and rounds twice, 1 ulp off for some values (found by fuzz_number_text).
   const auto real = [](std::string& t) {
     double v = 0.0;
     std::string why = real_text_problem(t, v);
     if (why.empty()) {
-      char buf[32];
-      const auto r = std::to_chars(buf, buf + sizeof buf, v);
-      t.assign(buf, r.ptr);
+      char buf[40];
+      const auto r = std::to_chars(buf, buf + sizeof buf, std::fabs(v), std::chars_format::hex);
+      t = std::string(std::signbit(v) ? "-0x" : "0x") + std::string(buf, r.ptr);
     }
     return why;
   };

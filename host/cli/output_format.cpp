@@ -3,23 +3,14 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "common/hosted/csv_cells.hpp"
 #include "common/hosted/number_text.hpp"
 #include "host/cli/usage_error.hpp"
 
 namespace fopid::cli {
 
-namespace {
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
-
-}  // namespace
-
 double parse_number(std::string_view text, std::string_view what) {
-  const std::string_view t = trim(text);
+  const std::string_view t = hosted::trim_blanks(text);
   if (t.empty()) throw UsageError(fmt::format("{}: empty value", what));
   double v = 0.0;
   if (const std::string why = hosted::real_text_problem(t, v); !why.empty()) {
@@ -36,15 +27,7 @@ std::vector<double> parse_number_list(std::string_view text, std::string_view wh
 
 std::vector<std::string> split_csv_line(std::string_view line) {
   std::vector<std::string> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    const std::string_view f =
-        line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
-    fields.emplace_back(trim(f));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
+  for (const auto cell : hosted::csv_cells(line)) fields.emplace_back(cell);
   return fields;
 }
 

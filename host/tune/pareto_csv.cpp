@@ -6,32 +6,12 @@
 #include <limits>
 #include <string_view>
 
+#include "common/hosted/csv_cells.hpp"
 #include "common/hosted/input_error.hpp"
 #include "common/hosted/input_file.hpp"
 #include "common/hosted/number_text.hpp"
 
 namespace fopid::tune {
-
-namespace {
-
-std::string_view trimmed(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
-
-// The writer quotes nothing, so a comma always separates cells.
-std::vector<std::string_view> cells(std::string_view line) {
-  std::vector<std::string_view> out;
-  for (std::size_t from = 0;;) {
-    const std::size_t comma = line.find(',', from);
-    out.push_back(trimmed(line.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from)));
-    if (comma == std::string_view::npos) return out;
-    from = comma + 1;
-  }
-}
-
-}  // namespace
 
 int ParetoTable::col(const std::string& name) const {
   const auto it = std::find(header.begin(), header.end(), name);
@@ -56,11 +36,11 @@ ParetoTable parse_pareto_csv(const std::string& text, const std::string& path) {
     ++line_no;
     if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
     if (t.header.empty()) {
-      for (const auto c : cells(line)) t.header.emplace_back(c);
+      for (const auto c : hosted::csv_cells(line)) t.header.emplace_back(c);
       continue;
     }
     std::vector<double> row;
-    for (const auto c : cells(line)) {
+    for (const auto c : hosted::csv_cells(line)) {
       constexpr double kInf = std::numeric_limits<double>::infinity();
       if (c.empty() || c == "nan") {
         row.push_back(std::numeric_limits<double>::quiet_NaN());

@@ -36,8 +36,9 @@ const FaultRecord* take_previous_fault() {
 // noinline: the return address must be the bring-up code's, not an inlined copy's caller.
 __attribute__((noinline)) void fail_bringup(FaultCause cause) {
   disable_interrupts();
-  record(cause, static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(__builtin_return_address(0))), 0u);
-  fopid_board_safe_state(cause);
+  record(cause_code(cause), static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(__builtin_return_address(0))),
+         0u);
+  fopid_board_safe_state(cause_code(cause));
 }
 
 void request_system_reset() {
@@ -68,7 +69,7 @@ extern "C" {
 }
 
 // EXC_RETURN bit 2 tells which stack holds the frame (ARMv7-M ARM B1.5.8).
-#define FOPID_FAULT_TRAMPOLINE(name, cause_code)                 \
+#define FOPID_FAULT_TRAMPOLINE(name, cause)                      \
   __attribute__((naked)) void name() {                           \
     __asm volatile(                                              \
         "tst lr, #4\n"                                           \
@@ -76,14 +77,15 @@ extern "C" {
         "mrseq r0, msp\n"                                        \
         "mrsne r0, psp\n"                                        \
         "movs r1, %0\n"                                          \
-        "b fopid_fault_entry\n" ::"i"(cause_code));              \
+        "b fopid_fault_entry\n" ::"i"(                          \
+            fopid::board::cause_code(fopid::board::FaultCause::cause))); \
   }
 
-FOPID_FAULT_TRAMPOLINE(HardFault_Handler, 1)
-FOPID_FAULT_TRAMPOLINE(MemManage_Handler, 2)
-FOPID_FAULT_TRAMPOLINE(BusFault_Handler, 3)
-FOPID_FAULT_TRAMPOLINE(UsageFault_Handler, 4)
-FOPID_FAULT_TRAMPOLINE(Default_Handler, 5)
+FOPID_FAULT_TRAMPOLINE(HardFault_Handler, hard_fault)
+FOPID_FAULT_TRAMPOLINE(MemManage_Handler, mem_manage)
+FOPID_FAULT_TRAMPOLINE(BusFault_Handler, bus_fault)
+FOPID_FAULT_TRAMPOLINE(UsageFault_Handler, usage_fault)
+FOPID_FAULT_TRAMPOLINE(Default_Handler, unexpected_irq)
 
 #undef FOPID_FAULT_TRAMPOLINE
 }

@@ -10,16 +10,6 @@
 
 namespace fopid::board {
 
-// One number for one cause on the core and on the bus.
-static_assert(kFaultHard == static_cast<std::uint32_t>(can::avr::FaultCause::hard_fault));
-static_assert(kFaultMemManage == static_cast<std::uint32_t>(can::avr::FaultCause::mem_manage));
-static_assert(kFaultBus == static_cast<std::uint32_t>(can::avr::FaultCause::bus_fault));
-static_assert(kFaultUsage == static_cast<std::uint32_t>(can::avr::FaultCause::usage_fault));
-static_assert(kFaultUnexpectedIrq == static_cast<std::uint32_t>(can::avr::FaultCause::unexpected_irq));
-static_assert(kFaultPureVirtual == static_cast<std::uint32_t>(can::avr::FaultCause::pure_virtual));
-static_assert(kFaultClockBringUp == static_cast<std::uint32_t>(can::avr::FaultCause::clock_bringup));
-static_assert(kFaultCanBringUp == static_cast<std::uint32_t>(can::avr::FaultCause::can_bringup));
-
 // The two frames of the report. MMFAR and BFAR stay in RAM: the DBC has no room for them, and
 // CFSR's MMARVALID/BFARVALID say when they were valid.
 inline can::avr::FaultReportFrames fault_report_frames(const FaultRecord& r) {

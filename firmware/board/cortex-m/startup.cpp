@@ -38,5 +38,5 @@ void* __dso_handle = nullptr;
 int __cxa_atexit(void (*)(void*), void*, void*) { return 0; }
 int __aeabi_atexit(void*, void (*)(void*), void*) { return 0; }
 
-[[noreturn]] void __cxa_pure_virtual() { fopid_board_safe_state(fopid::board::kFaultPureVirtual); }
+[[noreturn]] void __cxa_pure_virtual() { fopid_board_safe_state(fopid::board::cause_code(fopid::board::FaultCause::pure_virtual)); }
 }

@@ -3,6 +3,8 @@
 // (its own interrupt count) and two hooks: fopid_board_main() and fopid_board_safe_state().
 #include <cstdint>
 
+#include "common/can/avr_enums.hpp"
+
 extern "C" {
 // Linker-script symbols (firmware/board/cortex-m/sections.ld).
 extern std::uint32_t _estack;
@@ -24,18 +26,10 @@ void UsageFault_Handler();
 
 namespace fopid::board {
 
-// Cause codes passed to fopid_board_safe_state() and kept in the record; the bus reports them as
-// Fr_Cause (common/can/avr_enums.hpp FaultCause, same numbers: cortex-m/fault_report.hpp checks).
-enum FaultCause : std::uint32_t {
-  kFaultHard = 1,
-  kFaultMemManage = 2,
-  kFaultBus = 3,
-  kFaultUsage = 4,
-  kFaultUnexpectedIrq = 5,
-  kFaultPureVirtual = 6,
-  kFaultClockBringUp = 7,
-  kFaultCanBringUp = 8,
-};
+// The cause passed to fopid_board_safe_state() and kept in the record is the bus's Fr_Cause
+// (common/can/avr_enums.hpp), so a cause has one number on the core and on the bus.
+using can::avr::FaultCause;
+constexpr std::uint32_t cause_code(FaultCause cause) { return static_cast<std::uint32_t>(cause); }
 
 // What the fault handler saw, kept in .noinit RAM so that it survives the watchdog reset and can
 // be reported by the next boot (magic tells a record from power-on garbage).

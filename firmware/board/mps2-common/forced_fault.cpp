@@ -47,7 +47,7 @@ void force_fault(ForcedFault fault) {
     case ForcedFault::bus_error:
       fopid_pil_bus_error_read();
     case ForcedFault::can_bringup:
-      fail_bringup(kFaultCanBringUp);
+      fail_bringup(FaultCause::can_bringup);
   }
 }
 

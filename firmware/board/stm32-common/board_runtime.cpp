@@ -41,8 +41,8 @@ extern "C" {
   // Taken (and cleared) before a failed bring-up below writes a record of its own.
   const FaultRecord* const previous_fault = take_previous_fault();
   fopid_board_app_init(g_can, g_timer, BootReport{watchdog_reset, previous_fault, clocks_ok, can_ok});
-  if (!clocks_ok) fail_bringup(kFaultClockBringUp);
-  if (!can_ok) fail_bringup(kFaultCanBringUp);
+  if (!clocks_ok) fail_bringup(FaultCause::clock_bringup);
+  if (!can_ok) fail_bringup(FaultCause::can_bringup);
 
   iwdg::start();
   // CAN receive preempts the control step (group priority 0 < 1); errors are least urgent.

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include "common/can/avr_codec.hpp"
@@ -20,20 +22,18 @@ using namespace fopid::can::avr;
 // flagged: CFSR = DIVBYZERO (25) | BFARVALID (15) | PRECISERR (9), HFSR = FORCED (30).
 constexpr BootFault kRecord{1, 0x12345678u, 0x9ABCDEF1u, 0x02008200u, 0x40000000u};
 
+void expect_frame(const Frame& f, std::uint32_t id, const std::array<std::uint8_t, 8>& expected) {
+  EXPECT_EQ(f.id, id);
+  EXPECT_EQ(f.dlc, 8);
+  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(f.data[i], expected[i]) << "byte " << i;
+}
+
 TEST(FaultReport, FirstFrameLayout) {
-  const FaultReportFrames f = encode(kRecord, 3);
-  EXPECT_EQ(f.first.id, 0x150u);
-  EXPECT_EQ(f.first.dlc, 8);
-  const std::uint8_t expected[8] = {0x92, 0x13, 0x78, 0x56, 0x34, 0x12, 0x00, 0x82};
-  for (int i = 0; i < 8; ++i) EXPECT_EQ(f.first.data[i], expected[i]) << "byte " << i;
+  expect_frame(encode(kRecord, 3).first, 0x150u, {0x92, 0x13, 0x78, 0x56, 0x34, 0x12, 0x00, 0x82});
 }
 
 TEST(FaultReport, SecondFrameLayout) {
-  const FaultReportFrames f = encode(kRecord, 3);
-  EXPECT_EQ(f.second.id, 0x151u);
-  EXPECT_EQ(f.second.dlc, 8);
-  const std::uint8_t expected[8] = {0x96, 0x23, 0xF1, 0xDE, 0xBC, 0x9A, 0x00, 0x02};
-  for (int i = 0; i < 8; ++i) EXPECT_EQ(f.second.data[i], expected[i]) << "byte " << i;
+  expect_frame(encode(kRecord, 3).second, 0x151u, {0x96, 0x23, 0xF1, 0xDE, 0xBC, 0x9A, 0x00, 0x02});
 }
 
 TEST(FaultReport, BothFramesPassTheirE2eCheckAndNotEachOthers) {

@@ -1,15 +1,7 @@
-fopid_add_gtest(test_atomic_file unit test_atomic_file.cpp LIBS fopid_hosted)
-fopid_add_gtest(test_coeff_file unit test_coeff_file.cpp LIBS fopid_hosted)
-fopid_add_gtest(test_coeff_file_writer unit test_coeff_file_writer.cpp LIBS fopid_hosted)
-fopid_add_gtest(test_plant_json unit test_plant_json.cpp LIBS fopid_hosted)
+# One test program per file of common/hosted, each on the hosted floor alone.
+foreach(name atomic_file coeff_file coeff_file_writer plant_json socketcan zoh step_metrics ready_file input_file
+             quoting text_file number_text command_line)
+  fopid_add_gtest(test_${name} unit test_${name}.cpp LIBS fopid_hosted)
+endforeach()
 # Integration with the emitter of `fopid-tune emit` (host/realize): the writer against the reader.
 fopid_add_gtest(test_coeff_file_emitted unit test_coeff_file_emitted.cpp LIBS fopid_hosted fopid_realize)
-fopid_add_gtest(test_socketcan unit test_socketcan.cpp LIBS fopid_hosted)
-fopid_add_gtest(test_zoh unit test_zoh.cpp LIBS fopid_hosted)
-fopid_add_gtest(test_step_metrics unit test_step_metrics.cpp LIBS fopid_hosted)
-fopid_add_gtest(test_ready_file unit test_ready_file.cpp LIBS fopid_hosted)
-fopid_add_gtest(test_input_file unit test_input_file.cpp LIBS fopid_hosted)
-fopid_add_gtest(test_quoting unit test_quoting.cpp LIBS fopid_hosted)
-fopid_add_gtest(test_text_file unit test_text_file.cpp LIBS fopid_hosted)
-fopid_add_gtest(test_number_text unit test_number_text.cpp LIBS fopid_hosted)
-fopid_add_gtest(test_command_line unit test_command_line.cpp LIBS fopid_hosted CLI11::CLI11)

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -41,6 +43,21 @@ TEST(CommandLine, LeadingZerosAreDecimalAndHexNeedsItsPrefix) {
   EXPECT_EQ(parse("--count", "+5").count, 5u);
   EXPECT_EQ(parse("--real", "+0.5").real, 0.5);
   EXPECT_EQ(parse("--real", "010.5").real, 10.5);
+}
+
+// CLI11 reads a decimal real through long double and rounds twice; the value must be the correctly
+// rounded one, as std::from_chars gives it (found by fuzz_number_text).
+TEST(CommandLine, RealsAreCorrectlyRounded) {
+  for (const std::string text : {"0368547774775418447440777587370984467444556155", "3.685477747754185e+44", "0.1",
+                                 "4.9e-324", "-1e308", "2.2250738585072011e-308"}) {
+    double expected = 0.0;
+    std::from_chars(text.data(), text.data() + text.size(), expected);
+    const Parsed p = parse("--real", text);
+    ASSERT_TRUE(p.ok) << text;
+    EXPECT_EQ(p.real, expected) << text;
+  }
+  const Parsed neg_zero = parse("--real", "-0");
+  EXPECT_TRUE(neg_zero.ok && neg_zero.real == 0.0 && std::signbit(neg_zero.real));
 }
 
 TEST(CommandLine, NoWrapNoClampNoInfinity) {

@@ -19,6 +19,7 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/can/avr_codec.hpp"
@@ -219,25 +220,28 @@ std::string case_name(const ::testing::TestParamInfo<Case>& p) {
 constexpr const char* kUdf = "fopid_pil_undefined_instruction";
 constexpr const char* kLoad = "fopid_pil_bus_error_read";
 
-INSTANTIATE_TEST_SUITE_P(
-    Mps2, PilFaultReport,
-    ::testing::Values(
-        Case{"mps2-an386", "mps2-an386-pil-b1_n5_f32", "undef", avr::FaultCause::usage_fault, kUndefInstr, 0u,
-             "UsageFault", kUdf, "udf"},
-        Case{"mps2-an386", "mps2-an386-pil-b1_n5_f32", "undef-escalated", avr::FaultCause::hard_fault, kUndefInstr,
-             kHfsrForced, "HardFault", kUdf, "udf"},
-        Case{"mps2-an386", "mps2-an386-pil-b1_n5_f32", "bus", avr::FaultCause::bus_fault, kPreciseErr | kBfarValid,
-             0u, "BusFault", kLoad, "ldr"},
-        Case{"mps2-an386", "mps2-an386-pil-b1_n5_f32", "can-bringup", avr::FaultCause::can_bringup, 0u, 0u,
-             "CAN bring-up", nullptr, nullptr},
-        Case{"mps2-an385", "mps2-an385-pil-b1_n5_q31", "undef", avr::FaultCause::usage_fault, kUndefInstr, 0u,
-             "UsageFault", kUdf, "udf"},
-        Case{"mps2-an385", "mps2-an385-pil-b1_n5_q31", "undef-escalated", avr::FaultCause::hard_fault, kUndefInstr,
-             kHfsrForced, "HardFault", kUdf, "udf"},
-        Case{"mps2-an385", "mps2-an385-pil-b1_n5_q31", "bus", avr::FaultCause::bus_fault, kPreciseErr | kBfarValid,
-             0u, "BusFault", kLoad, "ldr"},
-        Case{"mps2-an385", "mps2-an385-pil-b1_n5_q31", "can-bringup", avr::FaultCause::can_bringup, 0u, 0u,
-             "CAN bring-up", nullptr, nullptr}),
-    case_name);
+// The same four faults on both boards (float32 M4F and Q31 M3 images).
+std::vector<Case> every_fault_on_both_boards() {
+  const Case faults[] = {
+      {nullptr, nullptr, "undef", avr::FaultCause::usage_fault, kUndefInstr, 0u, "UsageFault", kUdf, "udf"},
+      {nullptr, nullptr, "undef-escalated", avr::FaultCause::hard_fault, kUndefInstr, kHfsrForced, "HardFault", kUdf,
+       "udf"},
+      {nullptr, nullptr, "bus", avr::FaultCause::bus_fault, kPreciseErr | kBfarValid, 0u, "BusFault", kLoad, "ldr"},
+      {nullptr, nullptr, "can-bringup", avr::FaultCause::can_bringup, 0u, 0u, "CAN bring-up", nullptr, nullptr},
+  };
+  const std::pair<const char*, const char*> boards[] = {{"mps2-an386", "mps2-an386-pil-b1_n5_f32"},
+                                                        {"mps2-an385", "mps2-an385-pil-b1_n5_q31"}};
+  std::vector<Case> out;
+  for (const auto& [board, image] : boards) {
+    for (Case c : faults) {
+      c.board = board;
+      c.image = image;
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Mps2, PilFaultReport, ::testing::ValuesIn(every_fault_on_both_boards()), case_name);
 
 }  // namespace

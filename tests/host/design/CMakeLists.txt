@@ -1,10 +1,6 @@
-fopid_add_gtest(test_design_fractional unit test_fractional.cpp LIBS fopid_design)
-fopid_add_gtest(test_design_plant unit test_plant.cpp LIBS fopid_design)
-fopid_add_gtest(test_design_loop_analysis unit test_loop_analysis.cpp LIBS fopid_design)
-fopid_add_gtest(test_design_closed_loop unit test_closed_loop.cpp LIBS fopid_design)
-fopid_add_gtest(test_design_argument_principle unit test_argument_principle.cpp LIBS fopid_design)
-fopid_add_gtest(test_design_step_response unit test_step_response.cpp LIBS fopid_design)
+# One test program per file of host/design.
+foreach(name fractional plant loop_analysis closed_loop argument_principle step_response golden_section enum_names
+             poles)
+  fopid_add_gtest(test_design_${name} unit test_${name}.cpp LIBS fopid_design)
+endforeach()
 fopid_add_gtest(test_design_evaluate unit test_evaluate.cpp LIBS fopid_design Threads::Threads)
-fopid_add_gtest(test_design_golden_section unit test_golden_section.cpp LIBS fopid_design)
-fopid_add_gtest(test_design_enum_names unit test_enum_names.cpp LIBS fopid_design)
-fopid_add_gtest(test_design_poles unit test_poles.cpp LIBS fopid_design)
