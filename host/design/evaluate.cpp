@@ -132,8 +132,8 @@ EvalReport evaluate(const ControllerModel& c, const AvrPlantParams& plant, const
                                           o.step);
   if (use_eigen) {
     const ClosedLoopModel cl = closed_loop_model(c, plant);
-    const PoleSummary ps = poles_of(cl.a);
     if (!cl.a.allFinite()) return not_evaluable_report("the closed-loop state matrix is not finite");
+    const PoleSummary ps = poles_of(cl.a);
     r.stability_method = "eigenvalues";
     r.closed_loop_stable = ps.stable;
     r.rhp_pole_count = ps.rhp_count;

@@ -41,7 +41,8 @@ std::size_t effective_threads(const TuneConfig& c) {
 
 double seconds_per_evaluation(const TuneConfig& c) {
   const bool pid = c.controller == design::ControllerKind::pid;
-  if (c.discrete) return pid ? 70e-6 : 180e-6;
+  // tune --approx discrete scores candidates with realize::DeployedEvaluator (15-17 / 35-39 us).
+  if (c.discrete) return pid ? 20e-6 : 40e-6;
   switch (c.eval.approx.method) {
     case design::Approx::exact:
       return pid ? 15e-6 : 20e-6;
