@@ -47,4 +47,15 @@ void apply_number_rule(CLI::App& app) {
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) apply_number_rule(*sub);
 }
 
+void show_defaults(CLI::App& app) {
+  for (CLI::Option* opt : app.get_options()) {
+    if (opt->get_positional() || opt->get_items_expected_max() == 0 || !opt->get_default_str().empty()) continue;
+    opt->capture_default_str();
+    // An empty list or text has nothing to show.
+    const std::string shown = opt->get_default_str();
+    if (shown == "[]" || shown == "{}" || shown == "\"\"") opt->default_str("");
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) show_defaults(*sub);
+}
+
 }  // namespace fopid::hosted

@@ -16,9 +16,15 @@ namespace fopid::hosted {
 // added (parse_command_line does).
 void apply_number_rule(CLI::App& app);
 
+// Every option that takes a value and has a default shows it in --help ("[0.001]"), so that no
+// program hides what it does when a flag is left out. Call it once every option is added
+// (parse_command_line does).
+void show_defaults(CLI::App& app);
+
 // nullopt when the program should run; otherwise the exit code to return from main.
 inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, const char* program) {
   apply_number_rule(app);
+  show_defaults(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

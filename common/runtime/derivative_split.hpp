@@ -20,6 +20,11 @@ struct Unbounded<Float32> {
   static constexpr float zero_gain = 0.0f;
 };
 template <>
+struct Unbounded<Float64> {
+  static constexpr double lo = -1e300, hi = 1e300;
+  static constexpr double zero_gain = 0.0;
+};
+template <>
 struct Unbounded<Q31> {
   static constexpr std::int32_t lo = INT32_MIN, hi = INT32_MAX;
   static constexpr Q31::Gain zero_gain{0, 0};

@@ -25,7 +25,9 @@ inline void add_app_flags(CLI::App& cli, AppOptions& o) {
   cli.add_option("--max-delta", o.max_delta_counter, "largest accepted E2E counter step (1 = no frame loss tolerated)")
       ->check(CLI::Range(1, 15));
   cli.add_option("--safe", o.safe_action, "field command outside RUN: hold (last value) or ramp (to --safe-level)")
-      ->transform(CLI::CheckedTransformer(safe));
+      ->transform(CLI::CheckedTransformer(safe).description(""))
+      ->type_name("{hold,ramp}")
+      ->default_str("hold");
   cli.add_option("--safe-level", o.safe_field_pu, "safe field command, pu");
   cli.add_option("--safe-ramp", o.safe_ramp_pu_per_s, "ramp rate to the safe level, pu/s");
   cli.add_option_function<float>(
@@ -38,7 +40,9 @@ inline void add_app_flags(CLI::App& cli, AppOptions& o) {
   cli.add_option("--setpoint-rate", o.setpoint_rate_pu_per_s, "set-point rate limit, pu/s");
   cli.add_flag("--enable", o.enabled_at_start, "start enabled (otherwise wait for AVR_SetPoint with enable = 1)");
   cli.add_option("--derivative", o.derivative_on, "derivative acts on the error or on the measurement (no set-point kick)")
-      ->transform(CLI::CheckedTransformer(derivative));
+      ->transform(CLI::CheckedTransformer(derivative).description(""))
+      ->type_name("{error,measurement}")
+      ->default_str("error");
   cli.add_option("--overrun-budget-us", o.overrun_budget_us,
                  "realtime: loop time above this is an overrun fault (default: one period)")
       ->check(CLI::Range(0L, 10000000L));

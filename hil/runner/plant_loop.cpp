@@ -9,7 +9,7 @@
 #include "common/can/avr_messages.hpp"
 #include "common/can/e2e.hpp"
 #include "hil/plant/avr_plant_sim.hpp"
-#include "hil/plant/measurement_noise.hpp"
+#include "common/hosted/measurement_noise.hpp"
 
 namespace fopid::hil {
 
@@ -375,7 +375,7 @@ class Session {
   Bus& bus_;
   PlantLoopOptions opt_;
   AvrPlantSim plant_;
-  MeasurementNoise noise_;
+  hosted::MeasurementNoise noise_;
   FaultInjector injector_;
   can::E2eReceiver rx_cmd_, rx_status_, rx_status2_;
   PlantRunResult r_;

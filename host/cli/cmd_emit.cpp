@@ -1,6 +1,7 @@
 // fopid-tune emit: one or more designs -> NAME.h (constexpr coefficient table for
 // common/runtime) and NAME.json (the same content with design, margins and accuracy).
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "host/cli/approx_args.hpp"
 #include "common/hosted/atomic_file.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/output_dir.hpp"
 #include "host/cli/discrete_options.hpp"
 #include "host/cli/gains_arg.hpp"
 #include "host/cli/output_format.hpp"
+#include "host/cli/profile_options.hpp"
 #include "host/cli/usage_error.hpp"
 #include "host/design/evaluate.hpp"
 #include "host/design/input_error.hpp"
@@ -36,19 +37,31 @@ struct EmitArgs {
   std::vector<std::string> gains;
   std::string from;
   std::vector<std::string> picks;
-  int order = 5;
-  std::string band = "0.01,1000";
   std::string plant_file;
   std::string loop = "effective";
   std::string name;
   std::string out;
   bool force = false;
-  DiscreteArgs discrete{.realization = "float32"};
+  bool strict = false;
+  bool rescore = false;
+  ProfileArgs profile;
 };
 
 struct Candidate {
   std::string label;
   design::FopidGains gains;
+  double asked_pm_deg = NAN;  // pm=DEG and wgc=RAD_S picks: what the user asked for
+  double asked_wgc_rad_s = NAN;
+};
+
+// Above this noise gain, 1e-4 pu of measurement change (about one LSB of a 14-bit voltage
+// measurement at 1.6 pu full scale) moves the command by more than 0.1 pu.
+constexpr double kNoiseGainWarning = 1000.0;
+
+// Where the designs come from and what emit must tell the user about it.
+struct Sources {
+  std::vector<Candidate> candidates;
+  std::vector<std::string> warnings;
 };
 
 // The front file: CSV with a header naming at least kp,ki,kd (and lambda,mu for FOPID) and, for
@@ -106,41 +119,133 @@ std::size_t pick_row(const Front& f, const std::string& pick) {
   return best;
 }
 
-std::vector<Candidate> candidates(const EmitArgs& a) {
+// The front with wgc_rad_s and pm_deg replaced by the sampled loop's under `profile`; rows whose
+// sampled loop is unstable or not evaluable are dropped (row numbers stay the file's).
+Front rescored(const Front& f, const std::vector<std::string>& names, design::ControllerKind kind,
+               const design::AvrPlantParams& plant, const design::EvalOptions& eo, realize::DiscreteOptions d,
+               std::vector<std::size_t>& file_rows) {
+  d.accuracy = false;
+  Front out;
+  out.header = f.header;
+  const int cw = f.col("wgc_rad_s"), cp = f.col("pm_deg");
+  if (cw < 0 || cp < 0) throw UsageError("--rescore needs columns wgc_rad_s and pm_deg in the front file");
+  for (std::size_t i = 0; i < f.rows.size(); ++i) {
+    std::vector<double> v;
+    for (const auto& n : names) v.push_back(f.rows[i][static_cast<std::size_t>(f.col(n))]);
+    try {
+      const realize::DiscreteEvaluation ev =
+          realize::evaluate_discrete(gains_from(v, kind, fmt::format("--from row {}", i + 1)), plant, eo, d);
+      if (!ev.report.closed_loop_stable || !ev.report.not_evaluable.empty()) continue;
+      std::vector<double> row = f.rows[i];
+      row[static_cast<std::size_t>(cw)] = ev.report.wgc_rad_s;
+      row[static_cast<std::size_t>(cp)] = ev.report.pm_deg;
+      out.rows.push_back(std::move(row));
+      file_rows.push_back(i);
+    } catch (const UsageError&) {
+      continue;  // gains outside what the runtime realises: not a candidate
+    } catch (const hosted::InputError&) {
+      continue;
+    }
+  }
+  if (out.rows.empty()) throw UsageError("--rescore: no row of the front is stable as deployed under this profile");
+  return out;
+}
+
+Sources candidates(const EmitArgs& a, const hosted::DeploymentProfile& profile, const design::AvrPlantParams& plant,
+                   const design::EvalOptions& eo, const realize::DiscreteOptions& d) {
   const bool pid = a.controller == "pid";
-  std::vector<Candidate> out;
+  Sources src;
+  std::vector<Candidate>& out = src.candidates;
   if (!a.gains.empty() && !a.from.empty()) throw UsageError("use either --gains or --from, not both");
   if (!a.gains.empty()) {
     if (!a.picks.empty()) throw UsageError("--pick needs --from");
+    if (a.rescore) throw UsageError("--rescore needs --from");
     for (std::size_t i = 0; i < a.gains.size(); ++i) {
       out.push_back({fmt::format("gains {}", i), gains_from(parse_number_list(a.gains[i], "--gains"), pid ? design::ControllerKind::pid : design::ControllerKind::fopid, "--gains")});
     }
-    return out;
+    return src;
   }
   if (a.from.empty()) throw UsageError("--gains or --from DIR/pareto.csv is required");
   if (a.picks.empty()) throw UsageError("--from needs at least one --pick");
-  const Front f = tune::read_pareto_csv(a.from);
+  const Front file = tune::read_pareto_csv(a.from);
   std::vector<std::string> names = {"kp", "ki", "kd"};
   if (!pid) names.insert(names.end(), {"lambda", "mu"});
+  for (const auto& n : names) {
+    if (file.col(n) < 0) throw UsageError(fmt::format("--from: column '{}' missing", n));
+  }
+  if (file.origin && file.origin->profile != profile && !a.rescore) {
+    throw UsageError(fmt::format(
+        "--from: '{}' was computed under another deployment profile (it differs in {}); give the same --profile "
+        "and flags, or --rescore to pick on its rows scored as deployed under this one",
+        a.from, fmt::join(hosted::profile_differences(file.origin->profile, profile), ", ")));
+  }
+  std::vector<std::size_t> file_rows;
+  const Front f = a.rescore ? rescored(file, names, pid ? design::ControllerKind::pid : design::ControllerKind::fopid,
+                                       plant, eo, d, file_rows)
+                            : file;
+  if (!a.rescore) {
+    for (std::size_t i = 0; i < f.rows.size(); ++i) file_rows.push_back(i);
+    if (!file.origin) {
+      src.warnings.push_back(fmt::format("'{}' records no deployment profile: its margins may not be this controller's "
+                                         "(--rescore scores its rows as deployed)",
+                                         a.from));
+    } else if (!file.origin->deployed()) {
+      src.warnings.push_back(fmt::format(
+          "picked from the ideal front (approx {}): its wgc and PM are the continuous loop's, not the deployed "
+          "controller's (tune with --approx discrete, or --rescore)",
+          file.origin->approximation));
+    }
+  }
   for (const auto& pick : a.picks) {
-    const std::size_t row = pick_row(f, pick);
+    const std::size_t picked = pick_row(f, pick);
+    const std::size_t row = file_rows[picked];
     std::vector<double> v;
     for (const auto& n : names) {
       const int c = f.col(n);
       if (c < 0) throw UsageError(fmt::format("--from: column '{}' missing", n));
-      v.push_back(f.rows[row][static_cast<std::size_t>(c)]);
+      v.push_back(file.rows[row][static_cast<std::size_t>(c)]);
     }
-    out.push_back({fmt::format("{} (row {})", pick, row + 1), gains_from(v, pid ? design::ControllerKind::pid : design::ControllerKind::fopid, fmt::format("--from row {}", row + 1))});
+    Candidate c{fmt::format("{} (row {})", pick, row + 1),
+                gains_from(v, pid ? design::ControllerKind::pid : design::ControllerKind::fopid,
+                           fmt::format("--from row {}", row + 1))};
+    if (pick.rfind("pm=", 0) == 0) c.asked_pm_deg = parse_number(pick.substr(3), "--pick pm=");
+    if (pick.rfind("wgc=", 0) == 0) c.asked_wgc_rad_s = parse_number(pick.substr(4), "--pick wgc=");
+    out.push_back(std::move(c));
   }
-  return out;
+  return src;
+}
+
+// What a user must know before flashing `c`, one sentence each.
+std::vector<std::string> design_warnings(const Candidate& c, bool pid, const realize::DiscreteEvaluation& ev) {
+  std::vector<std::string> w;
+  const auto& r = ev.report;
+  if (!std::isnan(c.asked_pm_deg) && !(r.pm_deg >= c.asked_pm_deg)) {
+    w.push_back(fmt::format("{}: asked for PM >= {} deg, the deployed loop has {} deg", c.label, c.asked_pm_deg,
+                            format_number(r.pm_deg)));
+  }
+  if (!std::isnan(c.asked_wgc_rad_s) && !(r.wgc_rad_s >= c.asked_wgc_rad_s)) {
+    w.push_back(fmt::format("{}: asked for wgc >= {} rad/s, the deployed loop has {} rad/s", c.label,
+                            c.asked_wgc_rad_s, format_number(r.wgc_rad_s)));
+  }
+  if (ev.noise_gain.max_gain > kNoiseGainWarning) {
+    w.push_back(fmt::format("{}: noise gain {:.3g} pu/pu: a 1e-4 pu change of the measurement moves the command by "
+                            "{:.3g} pu (more than 0.1 pu)",
+                            c.label, ev.noise_gain.max_gain, 1e-4 * ev.noise_gain.max_gain));
+  }
+  if (c.gains.ki == 0.0 || (!pid && c.gains.lambda == 0.0)) {
+    w.push_back(fmt::format("{}: no integral action ({}): the voltage keeps a steady-state error", c.label,
+                            c.gains.ki == 0.0 ? "ki = 0" : "lambda = 0"));
+  }
+  return w;
 }
 
 void run(const EmitArgs& a) {
   realize::validate_name(a.name);  // before the designs are evaluated
   if (a.out.empty()) throw UsageError("--out DIR is required");
-  const realize::DiscreteOptions dopt = to_discrete_options(a.discrete);
+  const hosted::DeploymentProfile profile = resolve_profile(a.profile);
+  const realize::DiscreteOptions dopt = realize::discrete_options_from(profile);
   design::EvalOptions eo;
-  eo.approx = approx_from_args(design::Approx::oustaloup, a.order, a.band);
+  eo.approx = approx_from_profile(profile, design::Approx::oustaloup);
   eo.loop = design::loop_from_string(a.loop);
   design::validate(eo.approx);
   const design::AvrPlantParams plant = a.plant_file.empty() ? design::AvrPlantParams{} : design::load_plant(a.plant_file);
@@ -149,9 +254,12 @@ void run(const EmitArgs& a) {
   opt.name = a.name;
   opt.realization = dopt.realization;
   opt.tool_version = FOPID_VERSION;
+  opt.profile = hosted::to_json(profile);
   std::vector<realize::EmitItem> items;
   std::string summary;
-  for (const auto& c : candidates(a)) {
+  Sources src = candidates(a, profile, plant, eo, dopt);
+  opt.warnings = src.warnings;
+  for (const auto& c : src.candidates) {
     const design::EvalReport ideal = design::evaluate(c.gains, plant, eo);
     const realize::DiscreteEvaluation ev = realize::evaluate_discrete(c.gains, plant, eo, dopt);
     if (!ev.report.closed_loop_stable) {
@@ -167,7 +275,7 @@ void run(const EmitArgs& a) {
                  {"gains", {{"kp", c.gains.kp}, {"ki", c.gains.ki}, {"kd", c.gains.kd}}},
                  {"orders", {{"lambda", c.gains.lambda}, {"mu", c.gains.mu}}},
                  {"approximation", "oustaloup"},
-                 {"oustaloup_order", a.order},
+                 {"oustaloup_order", eo.approx.order},
                  {"band_rad_s", {eo.approx.wb_rad_s, eo.approx.wh_rad_s}},
                  {"convention", design::describe(eo.approx)},
                  {"method", realize::to_string(dopt.method)},
@@ -183,12 +291,17 @@ void run(const EmitArgs& a) {
                   {"sampled", dj["sampled"]}};
     it.margins["sampled"]["model"] = "ZOH plant, computation delay, quantised coefficients";
     it.accuracy = dj["accuracy"];
+    it.noise_gain = dj["noise_gain"];
+    for (auto& w : design_warnings(c, a.controller == "pid", ev)) opt.warnings.push_back(std::move(w));
     summary += fmt::format("[{}] {}: ideal wgc {} rad/s pm {} deg; sampled wgc {} rad/s pm {} deg; realised vs float64 "
                            "{:.2g} dB {:.2g} deg\n",
                            items.size(), c.label, format_number(ideal.wgc_rad_s), format_number(ideal.pm_deg),
                            format_number(ev.report.wgc_rad_s), format_number(ev.report.pm_deg),
                            ev.accuracy.realised_vs_float64.max_db, ev.accuracy.realised_vs_float64.max_deg);
     items.push_back(std::move(it));
+  }
+  if (a.strict && !opt.warnings.empty()) {
+    throw UsageError(fmt::format("--strict: {}; nothing written", fmt::join(opt.warnings, "; ")));
   }
   const std::string header = realize::header_text(opt, items);
   const std::string json = realize::json_document(opt, items).dump(2) + "\n";
@@ -200,6 +313,7 @@ void run(const EmitArgs& a) {
   outputs.commit();
   summary += fmt::format("wrote {} and {}\n", (dir / (a.name + ".h")).string(), (dir / (a.name + ".json")).string());
   std::fwrite(summary.data(), 1, summary.size(), stdout);
+  for (const auto& w : opt.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
 }
 
 }  // namespace
@@ -214,8 +328,6 @@ void register_emit(CLI::App* cmd) {
   cmd->add_option("--pick", a->picks,
                   "knee | pm=DEG (highest wgc with pm >= DEG) | wgc=RAD_S (highest pm with wgc >= RAD_S) | row=K "
                   "(1-based); repeat for several designs");
-  cmd->add_option("--order", a->order, "Oustaloup order N (FOMCON: 2N+1 zero/pole pairs)")->capture_default_str();
-  cmd->add_option("--band", a->band, "Oustaloup band WB,WH in rad/s (WH below Nyquist)")->capture_default_str();
   cmd->add_option("--plant", a->plant_file, "plant JSON (default: the paper's AVR plant)");
   cmd->add_option("--loop", a->loop, "loop for the margins: effective (G_eff) or sensor (L S)")
       ->check(CLI::IsMember({"effective", "sensor"}))
@@ -223,7 +335,14 @@ void register_emit(CLI::App* cmd) {
   cmd->add_option("--name", a->name, "C++ identifier: namespace in the header and file stem")->required();
   cmd->add_option("--out", a->out, "output directory")->required();
   cmd->add_flag("--force", a->force, "write the header even if the sampled loop is unstable (warning in header and JSON)");
-  add_discrete_options(cmd, a->discrete);
+  cmd->add_flag("--strict", a->strict,
+                "treat every warning as an error (exit 2, nothing written): a pick whose deployed margin misses the "
+                "one asked for, a noise gain above 1000 (1e-4 pu of measurement moves the command by more than 0.1 "
+                "pu), no integral action, a pick from the ideal front or from a file without a profile");
+  cmd->add_flag("--rescore", a->rescore,
+                "score every row of --from as deployed under this profile (sampled margins; unstable rows dropped) "
+                "and pick on those figures; needed for a front computed under another profile");
+  add_profile_options(cmd, a->profile);
   cmd->footer(
       "Output: NAME.h (#pragma once, constexpr fopid::runtime::Table in namespace NAME, static_assert-validated, "
       "designs selectable by index) and NAME.json (branches/sections as effective z-domain num/den in ascending "

@@ -10,7 +10,7 @@
 
 #include "common/hosted/atomic_file.hpp"
 #include "common/hosted/input_file.hpp"
-#include "host/cli/approx_args.hpp"
+#include "host/cli/profile_options.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/discrete_options.hpp"
 #include "host/cli/gains_arg.hpp"
@@ -32,15 +32,13 @@ struct EvaluateArgs {
   std::string gains;
   std::string batch;
   std::string approx = "exact";
-  int order = 5;
-  std::string band = "0.01,100";
   bool no_split = false;
   std::string plant_file;
   std::string loop = "effective";
   std::string format = "text";
   bool step = false;
   std::string output;
-  DiscreteArgs discrete;  // --approx discrete (host/realize)
+  ProfileArgs profile;  // the controller as deployed (--approx discrete, the noise gain)
 };
 
 constexpr const char* kApproxHelp =
@@ -98,23 +96,25 @@ std::string text_report(const FopidGains& g, ControllerKind kind, const EvalOpti
   if (o.step) {
     if (r.step) {
       const StepMetrics& m = *r.step;
+      if (!r.step_model.empty()) s += fmt::format("step of the stand-in model: {}\n", r.step_model);
       s += fmt::format(
           "step: overshoot {:.4g} %  rise time (10-90 %) {:.4g} s  settling (2 %) {:.4g} s  "
           "steady-state error {:.4g}  IAE {:.4g}  ITSE {:.4g}  (horizon {:.4g} s)\n",
           m.overshoot_pct, m.rise_time_s, m.settling_time_s, m.steady_state_error, m.iae, m.itse,
           m.horizon_s);
-    } else if (r.stability_method == "eigenvalues") {
+    } else if (!r.closed_loop_stable) {
       s += "step: not available (the closed loop is unstable)\n";
     } else {
-      s += "step: not available (needs a rational model: use --approx oustaloup or refined)\n";
+      s += "step: not available (the Oustaloup stand-in of the loop is unstable)\n";
     }
   }
   return s;
 }
 
 std::string json_report(const FopidGains& g, ControllerKind kind, const EvalOptions& o,
-                        const EvalReport& r) {
+                        const EvalReport& r, const hosted::DeploymentProfile& profile) {
   nlohmann::json j = report_to_json(r, o.step);
+  j["profile"] = hosted::to_json(profile);
   j["controller"] = kind == ControllerKind::pid ? "pid" : "fopid";
   j["gains"] = {{"kp", g.kp}, {"ki", g.ki}, {"kd", g.kd}, {"lambda", g.lambda}, {"mu", g.mu}};
   j["approximation"] = to_string(o.approx.method);
@@ -140,14 +140,15 @@ std::string csv_scalar(const ScalarValue& v) {
       v);
 }
 
-// Rows are evaluated in the continuous model, or as deployed when `discrete` (accuracy figures off).
+// Rows are evaluated in the continuous model, or as deployed when `discrete` (accuracy figures
+// off); the noise gain is always the deployed controller's under the profile.
 std::string run_batch(const EvaluateArgs& a, ControllerKind kind, const AvrPlantParams& plant,
-                      const EvalOptions& o, bool discrete) {
-  realize::DiscreteOptions d;
-  if (discrete) {
-    d = to_discrete_options(a.discrete);
-    d.accuracy = false;
-  }
+                      const EvalOptions& o, bool discrete, realize::DiscreteOptions d) {
+  d.accuracy = false;
+  EvalOptions deployed = o;
+  deployed.approx.method = Approx::oustaloup;
+  deployed.approx.split_integer = true;
+  deployed.step = false;
   const std::vector<std::string> want =
       kind == ControllerKind::pid ? std::vector<std::string>{"kp", "ki", "kd"}
                                   : std::vector<std::string>{"kp", "ki", "kd", "lambda", "mu"};
@@ -159,22 +160,36 @@ std::string run_batch(const EvaluateArgs& a, ControllerKind kind, const AvrPlant
     out += ',';
     out += k;
   }
-  out += ",error\n";
+  out += ",noise_gain,error\n";
   for (const BatchRow& b : rows) {
     std::string row = fmt::format("{}", fmt::join(b.echoed, ","));
     try {
       if (!b.error.empty()) throw UsageError(b.error);
       const FopidGains g = gains_from(b.values, kind, fmt::format("line {}", b.line_no));
-      const EvalReport r = discrete ? realize::evaluate_discrete(g, plant, o, d).report : evaluate(g, plant, o);
+      EvalReport r;
+      double noise_gain = NAN;  // stays NaN when the gains cannot be realised under the profile
+      if (discrete) {
+        const realize::DiscreteEvaluation ev = realize::evaluate_discrete(g, plant, o, d);
+        r = ev.report;
+        noise_gain = ev.noise_gain.max_gain;
+      } else {
+        r = evaluate(g, plant, o);
+        try {
+          noise_gain = realize::evaluate_discrete(g, plant, deployed, d).noise_gain.max_gain;
+        } catch (const hosted::InputError&) {
+        }
+      }
       for (const auto& [k, val] : report_scalars(r, o.step)) {
         row += ',';
         row += csv_scalar(val);
       }
+      row += ',';
+      row += format_number(noise_gain);
       row += ",";
       if (!r.not_evaluable.empty()) row += csv_field(fmt::format("the loop cannot be evaluated: {}", r.not_evaluable));
     } catch (const std::exception& e) {
       for (std::size_t i = 0; i < columns.size(); ++i) row += ",";
-      row += ',';
+      row += ",,";
       row += csv_field(e.what());
     }
     out += row + "\n";
@@ -186,7 +201,9 @@ void run(const EvaluateArgs& a) {
   const ControllerKind kind = a.controller == "pid" ? ControllerKind::pid : ControllerKind::fopid;
   EvalOptions o;
   const bool discrete = a.approx == "discrete";
-  o.approx = approx_from_args(discrete ? Approx::oustaloup : approx_from_string(a.approx), a.order, a.band, !a.no_split);
+  const hosted::DeploymentProfile profile = resolve_profile(a.profile);
+  o.approx = approx_from_profile(profile, discrete ? Approx::oustaloup : approx_from_string(a.approx), !a.no_split);
+  const realize::DiscreteOptions d = realize::discrete_options_from(profile);
   o.loop = loop_from_string(a.loop);
   o.step = a.step;
   validate(o.approx);
@@ -195,16 +212,23 @@ void run(const EvaluateArgs& a) {
   std::string out;
   if (!a.batch.empty()) {
     if (!a.gains.empty()) throw UsageError("use either --gains or --batch, not both");
-    out = run_batch(a, kind, plant, o, discrete);
+    out = run_batch(a, kind, plant, o, discrete, d);
   } else {
     if (a.gains.empty()) throw UsageError("--gains (or --batch) is required");
     const FopidGains g = gains_from(parse_number_list(a.gains, "--gains"), kind, "--gains");
     if (discrete) {
-      out = discrete_report(g, plant, o, a.discrete, a.format == "json");
+      out = discrete_report(g, plant, o, d, a.format == "json");
+      if (a.format == "json") {
+        nlohmann::json j = nlohmann::json::parse(out);
+        j["profile"] = hosted::to_json(profile);
+        out = j.dump(2) + "\n";
+      } else {
+        out += fmt::format("profile: {}\n", hosted::one_line(profile));
+      }
     } else {
       const EvalReport r = evaluate(g, plant, o);
       if (!r.not_evaluable.empty()) throw UsageError(fmt::format("--gains: the loop cannot be evaluated: {}", r.not_evaluable));
-      out = a.format == "json" ? json_report(g, kind, o, r) : text_report(g, kind, o, r);
+      out = a.format == "json" ? json_report(g, kind, o, r, profile) : text_report(g, kind, o, r);
     }
   }
   if (a.output.empty()) {
@@ -223,14 +247,12 @@ void register_evaluate(CLI::App* cmd) {
       ->check(CLI::IsMember({"pid", "fopid"}));
   cmd->add_option("--gains", args->gains, "KP,KI,KD (pid) or KP,KI,KD,LAMBDA,MU (fopid)");
   cmd->add_option("--batch", args->batch,
-                  "CSV with header kp,ki,kd[,lambda,mu]; writes one CSV row per input row, with "
-                  "an error column for rows that cannot be evaluated");
+                  "CSV whose header names kp,ki,kd[,lambda,mu] (other columns, such as those of tune's "
+                  "pareto.csv, and '#' comment lines are ignored); writes one CSV row per input row with "
+                  "the deployed controller's noise gain and an error column for rows that cannot be evaluated");
   cmd->add_option("--approx", args->approx, kApproxHelp)
       ->check(CLI::IsMember({"exact", "oustaloup", "refined", "discrete"}))
       ->capture_default_str();
-  cmd->add_option("--order", args->order, "Oustaloup order N (1..20): 2N+1 zero/pole pairs")
-      ->capture_default_str();
-  cmd->add_option("--band", args->band, "approximation band WB,WH in rad/s")->capture_default_str();
   cmd->add_flag("--no-split", args->no_split,
                 "approximate s^-lambda and s^mu directly instead of splitting off the integer part "
                 "(loses the pure integrator; grossly wrong for mu > 1)");
@@ -249,7 +271,7 @@ void register_evaluate(CLI::App* cmd) {
                 "closed-loop unit set-point step of the rational model (exact discretisation): "
                 "overshoot, 10-90 % rise time, 2 % settling time, steady-state error, IAE, ITSE");
   cmd->add_option("-o,--output", args->output, "write to FILE (atomically) instead of stdout");
-  add_discrete_options(cmd, args->discrete);
+  add_profile_options(cmd, args->profile);
   cmd->footer(
       "Stability: eigenvalues of the balanced closed-loop state-space model for rational "
       "controllers; argument principle on 1 + L S for exact fractional ones.\n"

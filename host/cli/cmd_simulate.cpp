@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "host/cli/approx_args.hpp"
+#include "common/hosted/step_metrics.hpp"
+#include "host/cli/profile_options.hpp"
 #include "common/hosted/atomic_file.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/discrete_options.hpp"
@@ -26,16 +27,16 @@ namespace {
 struct SimulateArgs {
   std::string controller = "fopid";
   std::string gains;
-  int order = 5;
-  std::string band = "0.01,1000";
   std::string plant_file;
-  DiscreteArgs discrete{.realization = "float32", .error_fs = 1.0, .command_fs = 5.0, .limits = "-5,5"};
+  ProfileArgs profile;
   double duration_s = 3.0;
   double initial_pu = 0.0;
   std::vector<std::string> steps{"0.1:1"};
   double setpoint_rate_pu_s = 0.0;
   std::string field_limits = "-5,5";
   bool no_dbc = false;
+  double sensor_noise_pu = 0.0;
+  std::uint64_t noise_seed = 1;
   std::string out;
 };
 
@@ -53,14 +54,58 @@ std::vector<realize::SetpointStep> parse_steps(const std::vector<std::string>& i
   return out;
 }
 
+double saturated_time_s(const std::vector<realize::DeployedSample>& trace, const realize::DiscreteOptions& d) {
+  double t = 0.0;
+  for (const auto& r : trace) {
+    if (r.field_cmd_pu <= d.limits.out_min || r.field_cmd_pu >= d.limits.out_max) t += d.ts_s;
+  }
+  return t;
+}
+
+// The first step's response (until the next step or the end), the command's noise-driven
+// activity and the time at the limits, in words a user reads next to the trace.
+std::string summary_text(const std::vector<realize::DeployedSample>& trace, const realize::DeployedSimOptions& so,
+                         const realize::DiscreteOptions& d) {
+  std::string s;
+  std::vector<double> t, ref, y;
+  for (const auto& r : trace) {
+    t.push_back(r.t_s);
+    ref.push_back(r.target_pu);
+    y.push_back(r.terminal_voltage_pu);
+  }
+  if (!so.steps.empty() && so.steps.front().to_pu != so.initial_setpoint_pu) {
+    hosted::StepWindow w;
+    w.step_time_s = so.steps.front().at_s;
+    if (so.steps.size() > 1) w.end_s = so.steps[1].at_s;
+    const hosted::StepMetrics m = hosted::step_metrics(t, ref, y, w);
+    s += fmt::format("step at {} s to {} pu: overshoot {:.3g} %  rise time (10-90 %) {:.4g} s  settling (2 %) {:.4g} s  "
+                     "steady-state error {:.3g} pu (over {:.4g} s)\n",
+                     w.step_time_s, so.steps.front().to_pu, m.overshoot_pct, m.rise_time_s, m.settling_time_s,
+                     m.steady_state_error, m.horizon_s);
+  }
+  // Over the last 20 % of the run: the activity the sensor noise and quantisation cause once the
+  // response has settled.
+  const std::size_t from = trace.size() - trace.size() / 5;
+  double mean = 0.0, sq = 0.0;
+  for (std::size_t k = from; k < trace.size(); ++k) mean += trace[k].field_cmd_pu;
+  const double n = static_cast<double>(trace.size() - from);
+  mean /= n;
+  for (std::size_t k = from; k < trace.size(); ++k) sq += (trace[k].field_cmd_pu - mean) * (trace[k].field_cmd_pu - mean);
+  s += fmt::format("field command: RMS about its mean over the last 20 % of the run {:.4g} pu (sensor noise {} pu std); "
+                   "at its limits for {:.4g} s of {:.4g} s\n",
+                   std::sqrt(sq / n), so.noise_std_pu, saturated_time_s(trace, d), so.duration_s);
+  return s;
+}
+
 void run(const SimulateArgs& a) {
   const auto kind = a.controller == "pid" ? design::ControllerKind::pid : design::ControllerKind::fopid;
   if (a.gains.empty()) throw UsageError("--gains is required");
   const design::FopidGains g = gains_from(parse_number_list(a.gains, "--gains"), kind, "--gains");
+  const hosted::DeploymentProfile profile = resolve_profile(a.profile);
   design::EvalOptions eo;
-  eo.approx = approx_from_args(design::Approx::oustaloup, a.order, a.band);
+  eo.approx = approx_from_profile(profile, design::Approx::oustaloup);
   eo.stability = false;
-  realize::DiscreteOptions d = to_discrete_options(a.discrete);
+  realize::DiscreteOptions d = realize::discrete_options_from(profile);
   d.accuracy = false;
   if (d.realization == realize::Realization::q31) {
     throw UsageError("--realization q31: simulate runs float32 and float64; Q31 is checked bit-exactly in PIL");
@@ -75,6 +120,9 @@ void run(const SimulateArgs& a) {
   so.setpoint_rate_pu_s = a.setpoint_rate_pu_s;
   so.delay_samples = d.delay_samples;
   so.dbc_quantisation = !a.no_dbc;
+  so.derivative_on_measurement = profile.derivative == "measurement";
+  so.noise_std_pu = a.sensor_noise_pu;
+  so.noise_seed = a.noise_seed;
   const auto fl = parse_number_list(a.field_limits, "--field-limits");
   if (fl.size() != 2) throw UsageError("--field-limits needs MIN,MAX");
   so.field_min_pu = fl[0];
@@ -83,12 +131,21 @@ void run(const SimulateArgs& a) {
 
   const realize::DiscreteEvaluation ev = realize::evaluate_discrete(g, plant, eo, d);
   const auto trace = realize::simulate_deployed(ev.quantized, plant, so);
-  std::string csv = "t_s,setpoint_pu,terminal_voltage_pu,measured_pu,field_cmd_pu,applied_field_pu\n";
+  std::string csv = std::string(hosted::kProfileCommentPrefix) + hosted::one_line(profile) + "\n";
+  csv += fmt::format("# sensor noise: {} pu std, seed {}\n", a.sensor_noise_pu, a.noise_seed);
+  csv += "t_s,target_pu,setpoint_pu,terminal_voltage_pu,measured_pu,field_cmd_pu,applied_field_pu\n";
   for (const auto& r : trace) {
-    csv += fmt::format("{:.6f},{},{},{},{},{}\n", r.t_s, r.setpoint_pu, r.terminal_voltage_pu, r.measured_pu,
-                       r.field_cmd_pu, r.applied_field_pu);
+    csv += fmt::format("{:.6f},{},{},{},{},{},{}\n", r.t_s, r.target_pu, r.setpoint_pu, r.terminal_voltage_pu,
+                       r.measured_pu, r.field_cmd_pu, r.applied_field_pu);
   }
+  const std::string summary = summary_text(trace, so, d);
   hosted::write_file_atomically(a.out, csv);
+  std::fwrite(summary.data(), 1, summary.size(), stdout);
+  if (const double sat = saturated_time_s(trace, d); sat > 0.0) {
+    std::fprintf(stderr, "warning: the field command sits at its limits [%g, %g] pu for %g s of %g s; the margins "
+                         "do not describe a saturated loop\n",
+                 d.limits.out_min, d.limits.out_max, sat, so.duration_s);
+  }
 }
 
 }  // namespace
@@ -97,10 +154,8 @@ void register_simulate(CLI::App* cmd) {
   const auto args = std::make_shared<SimulateArgs>();
   add_controller_option(cmd, args->controller);
   cmd->add_option("--gains", args->gains, "KP,KI,KD (pid) or KP,KI,KD,LAMBDA,MU (fopid)")->required();
-  cmd->add_option("--order", args->order, "Oustaloup order N: 2N+1 zero/pole pairs")->capture_default_str();
-  cmd->add_option("--band", args->band, "approximation band WB,WH in rad/s")->capture_default_str();
   cmd->add_option("--plant", args->plant_file, "plant JSON (default: the paper's AVR plant)");
-  add_discrete_options(cmd, args->discrete);
+  add_profile_options(cmd, args->profile);
   cmd->add_option("--duration", args->duration_s, "simulated time in s")->capture_default_str();
   cmd->add_option("--initial", args->initial_pu, "set-point before the first step, pu")->capture_default_str();
   cmd->add_option("--step", args->steps, "set-point steps T:VALUE (s:pu), repeatable")->capture_default_str();
@@ -110,8 +165,17 @@ void register_simulate(CLI::App* cmd) {
   cmd->add_option("--field-limits", args->field_limits, "exciter field-voltage limits MIN,MAX in pu (plant side)")
       ->capture_default_str();
   cmd->add_flag("--no-dbc", args->no_dbc, "no CAN signal quantisation of measurement and command");
+  cmd->add_option("--sensor-noise", args->sensor_noise_pu,
+                  "Gaussian sensor noise on the measurement, standard deviation in pu (the SIL plant's generator)")
+      ->capture_default_str();
+  cmd->add_option("--noise-seed", args->noise_seed, "seed of the sensor noise")->capture_default_str();
   cmd->add_option("--out", args->out, "trace CSV to write (atomically)")->required();
-  cmd->footer("Exit codes: 0 ok, 2 bad input (message on stderr, nothing on stdout), 1 internal error.");
+  cmd->footer(
+      "Output: the trace CSV (after two '#' lines: the profile and the noise) with columns t_s, target_pu (the steps), "
+      "setpoint_pu (rate-limited, what the controller used), terminal_voltage_pu, measured_pu, field_cmd_pu, "
+      "applied_field_pu; on stdout the first step's overshoot, rise and settling times, steady-state error, the "
+      "command's RMS and its time at the limits (a warning on stderr when it saturates).\n"
+      "Exit codes: 0 ok, 2 bad input (message on stderr, nothing on stdout), 1 internal error.");
   cmd->callback([args] { run(*args); });
 }
 

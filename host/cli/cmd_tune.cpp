@@ -65,7 +65,8 @@ void run(const TuneArgs& a) {
 
   namespace fs = std::filesystem;
   const fs::path dir = make_output_dir(a.out);
-  const std::string csv = tune::pareto_csv(r.front);
+  const std::string csv =
+      tune::pareto_csv(r.front, tune::FrontOrigin{c.profile, c.discrete ? "discrete" : design::to_string(c.eval.approx.method)});
   const std::string own = fmt::format("pareto_{}.csv", tune::controller_name(c.controller));
   // A front and the run record that produced it appear together or not at all.
   hosted::OutputSet outputs;

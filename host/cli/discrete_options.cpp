@@ -11,48 +11,6 @@
 
 namespace fopid::cli {
 
-void add_discrete_options(CLI::App* cmd, DiscreteArgs& a) {
-  cmd->add_option("--ts", a.ts_s, "sample time Ts in seconds (discrete realisation)")->capture_default_str();
-  cmd->add_option("--realization", a.realization,
-                  "coefficient and arithmetic format of the deployed controller: float32 (delta-form "
-                  "first-order sections, compensated state sums), q31 (Q31 signals, Q62 states, 64-bit "
-                  "products, round-to-nearest, saturation) or float64")
-      ->capture_default_str();
-  cmd->add_option("--method", a.method,
-                  "discretisation of each real pole/zero: tustin (default; bilinear, exact at low "
-                  "frequency to O((w Ts)^2): measured 0.0013 dB / 0.0025 deg for B1 and C1 below "
-                  "0.01 pi/Ts) or matched (z = exp(-w Ts), DC gain corrected; 0.07 dB / 0.27 deg "
-                  "for C1 at 1 ms, but every pole stays positive up to Nyquist)")
-      ->check(CLI::IsMember({"tustin", "matched"}))
-      ->capture_default_str();
-  cmd->add_option("--prewarp", a.prewarp_rad_s, "Tustin pre-warping frequency in rad/s (0: none)")
-      ->capture_default_str();
-  cmd->add_option("--rolloff", a.rolloff_rad_s,
-                  "derivative roll-off pole wr in rad/s: Kd s s^(mu-1) wr/(s + wr); 0 = min(wh, 1/Ts)")
-      ->capture_default_str();
-  cmd->add_option("--delay", a.delay_samples, "computation delay in samples (command applied n later)")
-      ->capture_default_str();
-  cmd->add_option("--error-fs", a.error_fs, "Q31: error (pu) represented by 2^31")->capture_default_str();
-  cmd->add_option("--command-fs", a.command_fs, "Q31: command (pu) represented by 2^31")->capture_default_str();
-  cmd->add_option("--limits", a.limits, "command saturation UMIN,UMAX in pu")->capture_default_str();
-}
-
-realize::DiscreteOptions to_discrete_options(const DiscreteArgs& a) {
-  realize::DiscreteOptions o;
-  o.ts_s = a.ts_s;
-  o.realization = realize::parse_realization(a.realization);
-  o.method = a.method == "matched" ? realize::Method::matched : realize::Method::tustin;
-  o.prewarp_rad_s = a.prewarp_rad_s;
-  o.rolloff_rad_s = a.rolloff_rad_s;
-  o.delay_samples = a.delay_samples;
-  o.scaling = {a.error_fs, a.command_fs};
-  const auto lim = parse_number_list(a.limits, "--limits");
-  if (lim.size() != 2) throw UsageError("--limits needs UMIN,UMAX");
-  o.limits = {lim[0], lim[1]};
-  realize::validate(o);
-  return o;
-}
-
 std::string discrete_text(const realize::DiscreteEvaluation& ev, const realize::DiscreteOptions& o) {
   const auto& r = ev.report;
   std::string s;
@@ -123,8 +81,7 @@ nlohmann::json discrete_json(const realize::DiscreteEvaluation& ev, const realiz
 }
 
 std::string discrete_report(const design::FopidGains& g, const design::AvrPlantParams& plant,
-                            const design::EvalOptions& options, const DiscreteArgs& args, bool json) {
-  const realize::DiscreteOptions o = to_discrete_options(args);
+                            const design::EvalOptions& options, const realize::DiscreteOptions& o, bool json) {
   const realize::DiscreteEvaluation ev = realize::evaluate_discrete(g, plant, options, o);
   if (json) {
     nlohmann::json j = design::report_to_json(ev.report, options.step);

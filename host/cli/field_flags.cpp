@@ -51,6 +51,9 @@ std::string flag_of(const std::string& field) {
       {"duration_s", "--duration"},
       {"setpoint_rate_pu_s", "--setpoint-rate"},
       {"field_limits", "--field-limits"},
+      {"noise_std_pu", "--sensor-noise"},
+      {"derivative", "--derivative"},
+      {"profile", "--profile"},
   };
   const auto it = flags.find(field);
   return it != flags.end() ? it->second : std::string();

@@ -2,6 +2,11 @@
 #include "common/hosted/guarded_main.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/run_app.hpp"
+#include "host/cli/usage_error.hpp"
+
+#include <cstdio>
+#include <memory>
+#include <string>
 
 namespace {
 
@@ -42,6 +47,23 @@ static int program_main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "fopid-tune 0.1.0");
   for (const auto& c : kSubcommands) c.add(app.add_subcommand(c.name, c.summary));
+  // `fopid-tune help [CMD]`: the same text as `fopid-tune [CMD] --help`.
+  CLI::App* help = app.add_subcommand("help", "Show the help of fopid-tune, or of one subcommand: help [CMD]");
+  const auto topic = std::make_shared<std::string>();
+  help->add_option("command", *topic, "subcommand to explain");
+  help->callback([&app, topic] {
+    if (topic->empty()) {
+      std::fputs(app.help().c_str(), stdout);
+      return;
+    }
+    for (const auto& c : kSubcommands) {
+      if (*topic == c.name) {
+        std::fputs(app.get_subcommand(c.name)->help().c_str(), stdout);
+        return;
+      }
+    }
+    throw fopid::cli::UsageError("help: no subcommand '" + *topic + "' (evaluate, tune, study, emit, simulate)");
+  });
   return fopid::cli::run_app(app, argc, argv);
 }
 

@@ -15,6 +15,7 @@ namespace fopid::cli {
 int run_app(CLI::App& app, int argc, char** argv) {
   const std::string name = app.get_name();
   hosted::apply_number_rule(app);
+  hosted::show_defaults(app);
   try {
     app.parse(argc, argv);
     return 0;

@@ -4,7 +4,6 @@
 
 #include <thread>
 
-#include "host/cli/approx_args.hpp"
 #include "host/cli/output_format.hpp"
 #include "host/cli/usage_error.hpp"
 #include "host/design/fractional.hpp"
@@ -68,8 +67,6 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
   cmd.add_option("--approx", a.approx, kApproxHelp)
       ->check(CLI::IsMember({"exact", "oustaloup", "refined", "discrete"}))
       ->capture_default_str();
-  cmd.add_option("--order", a.order, "Oustaloup order N (1..20)")->capture_default_str();
-  cmd.add_option("--band", a.band, "approximation band WB,WH in rad/s")->capture_default_str();
   cmd.add_flag("--no-split", a.no_split, "approximate s^alpha directly (no integer split)");
   cmd.add_option("--plant", a.plant_file, "plant JSON (default: the paper's AVR plant)");
   cmd.add_option("--threads", a.threads, "evaluation threads (default: all cores); results do not depend on it");
@@ -85,7 +82,7 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
                  "command pu per measurement pu; e.g. 1000 keeps a 1e-4 pu measurement LSB below "
                  "0.1 pu of command")
       ->each([&a](const std::string&) { a.has_max_noise_gain = true; });
-  add_discrete_options(&cmd, a.discrete);
+  add_profile_options(&cmd, a.profile);
   if (!study) {
     cmd.add_option("--preset", a.preset,
                    "default: gamultiobj with Cr 0.2, 130 generations then 17 rounds of front refinement "
@@ -159,9 +156,11 @@ tune::TuneConfig config_from_args(const TuneArgs& a, const std::string& rng, dou
     }
   }
   const bool discrete = a.approx == "discrete";
-  if (discrete) c.discrete = to_discrete_options(a.discrete);
-  c.eval.approx = approx_from_args(discrete ? design::Approx::oustaloup : design::approx_from_string(a.approx),
-                                   a.order, a.band, !a.no_split);
+  c.profile = resolve_profile(a.profile);
+  const realize::DiscreteOptions d = realize::discrete_options_from(c.profile);
+  if (discrete) c.discrete = d;
+  c.eval.approx = approx_from_profile(c.profile, discrete ? design::Approx::oustaloup : design::approx_from_string(a.approx),
+                                      !a.no_split);
   if (!a.plant_file.empty()) {
     c.plant = design::load_plant(a.plant_file);
     c.plant_file = a.plant_file;

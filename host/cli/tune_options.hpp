@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "host/cli/discrete_options.hpp"
+#include "host/cli/profile_options.hpp"
 #include "host/tune/tune_config.hpp"
 
 namespace fopid::cli {
@@ -22,9 +22,7 @@ struct TuneArgs {
   double pareto_fraction = 0.35;
   std::string bounds;
   std::string approx = "exact";
-  DiscreteArgs discrete;  // --approx discrete
-  int order = 5;
-  std::string band = "0.01,100";
+  ProfileArgs profile;  // the realised controller (--approx discrete) and what the front records
   bool no_split = false;
   std::string plant_file;
   std::size_t threads = 0;  // 0: all hardware threads

@@ -78,7 +78,20 @@ EvalReport not_evaluable_report(std::string reason) {
 }
 
 EvalReport evaluate(const FopidGains& gains, const AvrPlantParams& plant, const EvalOptions& o) {
-  return evaluate(build_controller(gains, o.approx), plant, o);
+  EvalReport r = evaluate(build_controller(gains, o.approx), plant, o);
+  // Exact fractional operators have no finite state space to step; the Oustaloup model of the same
+  // order and band stands in for them, and the report says so.
+  if (o.step && !r.step && r.closed_loop_stable && r.not_evaluable.empty() && o.approx.method == Approx::exact) {
+    ApproxOptions ou = o.approx;
+    ou.method = Approx::oustaloup;
+    validate(ou);
+    const ClosedLoopModel cl = closed_loop_model(build_controller(gains, ou), plant);
+    if (cl.a.allFinite() && poles_of(cl.a).stable) {
+      r.step = closed_loop_step(cl, o.step_options);
+      r.step_model = describe(ou);
+    }
+  }
+  return r;
 }
 
 EvalReport evaluate(const ControllerModel& c, const AvrPlantParams& plant, const EvalOptions& o) {

@@ -55,7 +55,10 @@ struct EvalReport {
   std::string stability_method;  // "eigenvalues" or "argument-principle"
   std::vector<GainCrossover> gain_crossovers;
   std::vector<PhaseCrossover> phase_crossovers;
-  std::optional<StepMetrics> step;  // set when requested and the loop is rational and stable
+  std::optional<StepMetrics> step;  // set when requested and the (stand-in) model is stable
+  // The model the step was computed on when it is not the evaluated loop's own: for exact
+  // fractional operators, the Oustaloup approximation of the same order and band.
+  std::string step_model = {};
   // Why the loop could not be evaluated in double precision (a response that overflows, as gains
   // near 1e308 give); empty when every intermediate was finite. A report with a reason has NaN
   // margins and an unstable verdict, so an optimiser treats it as an infeasible candidate.

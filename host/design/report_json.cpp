@@ -67,10 +67,10 @@ nlohmann::json report_to_json(const EvalReport& r, bool with_step) {
     j["phase_crossovers"].push_back(pc);
   }
   if (with_step && !r.step) {
-    j["step_error"] = r.stability_method == "eigenvalues"
-                          ? "no step response: the closed loop is unstable"
-                          : "no step response: needs a rational model (an Oustaloup or refined approximation)";
+    j["step_error"] = r.closed_loop_stable ? "no step response: the Oustaloup stand-in of the loop is unstable"
+                                           : "no step response: the closed loop is unstable";
   }
+  if (with_step && r.step && !r.step_model.empty()) j["step_model"] = r.step_model;
   return j;
 }
 

@@ -7,7 +7,9 @@
 #include <cmath>
 
 #include "common/can/avr_codec.hpp"
+#include "common/hosted/measurement_noise.hpp"
 #include "common/hosted/zoh.hpp"
+#include "common/runtime/derivative_split.hpp"
 #include "common/runtime/controller.hpp"
 #include "host/design/input_error.hpp"
 #include "host/realize/discrete_options.hpp"
@@ -41,10 +43,17 @@ ZohPlant zoh(const design::PlantStateSpace& ss, double ts_s) {
   return {d.phi, d.gamma};
 }
 
-template <class R, class Law>
-std::vector<DeployedSample> run(Law& law, double ts_s, const design::AvrPlantParams& plant,
+template <class R>
+std::vector<DeployedSample> run(const runtime::Design<R>& design, double ts_s, const design::AvrPlantParams& plant,
                                 const DeployedSimOptions& o) {
   using T = typename R::signal_type;
+  const bool split = o.derivative_on_measurement;
+  const runtime::Design<R> law_design = split ? runtime::without_derivative(design) : design;
+  const runtime::Design<R> derivative_design = runtime::derivative_only(design);
+  runtime::Controller<R> law(law_design);
+  runtime::Controller<R> derivative(derivative_design);
+  hosted::MeasurementNoise noise(o.noise_std_pu, o.noise_seed);
+  T meas_at_start{0};
   const design::PlantStateSpace ss = design::plant_state_space(plant);
   const ZohPlant p = zoh(ss, ts_s);
   Eigen::Vector4d x = Eigen::Vector4d::Zero();
@@ -60,7 +69,7 @@ std::vector<DeployedSample> run(Law& law, double ts_s, const design::AvrPlantPar
     for (const auto& s : o.steps) {
       if (t >= s.at_s) target = s.to_pu;
     }
-    const double measured = ss.c_sensor * x;
+    const double measured = ss.c_sensor * x + noise.next_pu();
     const T meas = o.dbc_quantisation ? static_cast<T>(wire_voltage(measured)) : static_cast<T>(measured);
     const T tgt = o.dbc_quantisation ? static_cast<T>(wire_voltage(target)) : static_cast<T>(target);
     if (o.setpoint_rate_pu_s > 0.0) {
@@ -69,12 +78,18 @@ std::vector<DeployedSample> run(Law& law, double ts_s, const design::AvrPlantPar
     } else {
       sp = tgt;
     }
+    if (k == 0) meas_at_start = meas;
     T u = law.step(static_cast<T>(sp - meas));
+    if (split) {
+      u = std::clamp(static_cast<T>(u - derivative.step(static_cast<T>(meas - meas_at_start))),
+                     static_cast<T>(design.out_min), static_cast<T>(design.out_max));
+    }
     if (o.dbc_quantisation) u = static_cast<T>(wire_field(static_cast<float>(u)));
     // pending[0] is applied now; the newest command enters at the back.
     pending.back() = u;
     const double applied = std::clamp(static_cast<double>(pending.front()), o.field_min_pu, o.field_max_pu);
-    out.push_back({t, target, ss.c_terminal * x, measured, static_cast<double>(u), applied});
+    out.push_back({t, static_cast<double>(tgt), static_cast<double>(sp), ss.c_terminal * x, measured,
+                   static_cast<double>(u), applied});
     x = p.ad * x + p.bd * applied;
     std::rotate(pending.begin(), pending.begin() + 1, pending.end());
   }
@@ -92,19 +107,18 @@ std::vector<DeployedSample> simulate_deployed(const QuantizedDesign& q, const de
   if (o.delay_samples < 0 || o.delay_samples > kMaxDelaySamples) {
     throw design::InputError("delay_samples", fmt::format("`delay_samples` must be in [0, {}] samples", kMaxDelaySamples));
   }
+  if (!std::isfinite(o.noise_std_pu) || o.noise_std_pu < 0.0 || o.noise_std_pu > 1.0) {
+    throw design::InputError("noise_std_pu", "`noise_std_pu` must be in [0, 1] pu");
+  }
   if (!(o.field_min_pu < o.field_max_pu)) throw design::InputError("field_limits", "`field_limits` need min < max");
   if (!(q.ts_s > 0.0)) throw design::InputError("the design has no sample time");
   if (o.duration_s / q.ts_s > 1e8) throw design::InputError("duration_s", "`duration_s` is more than 1e8 periods");
   switch (q.realization) {
     case Realization::float32: {
-      const runtime::Design<runtime::Float32> d = to_runtime_f32(q);
-      runtime::Controller<runtime::Float32> law(d);
-      return run<runtime::Float32>(law, q.ts_s, plant, o);
+      return run<runtime::Float32>(to_runtime_f32(q), q.ts_s, plant, o);
     }
     case Realization::float64: {
-      const runtime::Design<runtime::Float64> d = to_runtime_f64(q);
-      runtime::Controller<runtime::Float64> law(d);
-      return run<runtime::Float64>(law, q.ts_s, plant, o);
+      return run<runtime::Float64>(to_runtime_f64(q), q.ts_s, plant, o);
     }
     case Realization::q31: break;
   }

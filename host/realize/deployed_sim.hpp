@@ -9,9 +9,13 @@
 //
 // Timing convention, per control period k (t = k Ts):
 //   measured  = sensor output at t (quantised)
-//   setpoint  = profile(t), rate-limited by setpoint_rate_pu_s (float32 arithmetic, like the
-//               controller application), quantised like the measurement
-//   command   = clamp(controller.step(setpoint - measured)), quantised
+//   measured  = sensor output at t plus the sensor noise (one draw of hosted::MeasurementNoise per
+//               period from k = 0, as the SIL plant draws it), quantised
+//   target    = the set-point steps' value at t, quantised like the measurement
+//   setpoint  = target rate-limited by setpoint_rate_pu_s (in the realisation's arithmetic)
+//   command   = clamp(controller.step(setpoint - measured)), or with the derivative on the
+//               measurement clamp(law.step(setpoint - measured) - derivative.step(measured -
+//               measured at k = 0)) on the split of common/runtime/derivative_split.hpp; quantised
 //   applied   = command of period k - delay_samples (0 before the first one), clamped to the field
 //               limits, held over [t, t + Ts).
 // The controller starts bumplessly from command 0 with zero error (the plant at rest).
@@ -36,13 +40,17 @@ struct DeployedSimOptions {
   double setpoint_rate_pu_s = 0.0;  // <= 0: no rate limit
   int delay_samples = 1;
   bool dbc_quantisation = true;
+  bool derivative_on_measurement = false;
+  double noise_std_pu = 0.0;  // Gaussian sensor noise added to the measurement
+  std::uint64_t noise_seed = 1;
   double field_min_pu = -5.0;  // the exciter's field-voltage limits (plant side)
   double field_max_pu = 5.0;
 };
 
 struct DeployedSample {
   double t_s;
-  double setpoint_pu;
+  double target_pu;    // the set-point asked for (the steps)
+  double setpoint_pu;  // the rate-limited set-point the controller used
   double terminal_voltage_pu;
   double measured_pu;
   double field_cmd_pu;

@@ -20,6 +20,20 @@ void validate_sample_time(double ts_s) {
   }
 }
 
+DiscreteOptions discrete_options_from(const hosted::DeploymentProfile& p) {
+  DiscreteOptions o;
+  o.ts_s = p.ts_s;
+  o.realization = parse_realization(p.realization);
+  o.method = p.method == "matched" ? Method::matched : Method::tustin;
+  o.prewarp_rad_s = p.prewarp_rad_s;
+  o.rolloff_rad_s = p.rolloff_rad_s;
+  o.delay_samples = p.delay_samples;
+  o.scaling = {p.error_full_scale_pu, p.command_full_scale_pu};
+  o.limits = {p.limit_min_pu, p.limit_max_pu};
+  validate(o);
+  return o;
+}
+
 void validate(const DiscreteOptions& d) {
   using design::InputError;
   validate_sample_time(d.ts_s);

@@ -2,6 +2,7 @@
 // The controller as it is deployed: sample time, arithmetic, discretisation, computation delay,
 // Q31 scaling and command limits; and the one check of them that every user of these options
 // (evaluate_discrete, DeployedEvaluator, the tuner's configuration, the command line) calls.
+#include "common/hosted/deployment_profile.hpp"
 #include "host/realize/discretize.hpp"
 #include "host/realize/quantize.hpp"
 
@@ -31,6 +32,10 @@ void validate_sample_time(double ts_s);
 // rolloff_rad_s (>= 0), delay_samples ([0, kMaxDelaySamples]), scaling.error_full_scale and
 // scaling.command_full_scale (finite, > 0), limits (finite, out_min < out_max).
 void validate(const DiscreteOptions& options);
+
+// The deployed controller a profile describes (its Oustaloup order and band are the design core's
+// and its derivative placement the controller application's concern); validated as below.
+DiscreteOptions discrete_options_from(const hosted::DeploymentProfile& profile);
 
 // Throws hosted::InputError with field "band" unless the approximation band ends below the
 // Nyquist frequency pi/Ts, where the discretisation can still place its corners.

@@ -184,7 +184,8 @@ std::string header_text(const EmitOptions& opt, const std::vector<EmitItem>& ite
                    opt.tool_version);
   h += fmt::format("// Realisation {}, Ts = {} s, {} design(s); see {}.json for the design, margins and accuracy.\n",
                    to_string(r), f64_literal(q0.ts_s), items.size(), opt.name);
-  for (const auto& w : opt.warnings) h += "// WARNING (--force): " + comment_text(w) + "\n";
+  if (!opt.profile.is_null()) h += "// Deployment profile: " + comment_text(opt.profile.dump()) + "\n";
+  for (const auto& w : opt.warnings) h += "// WARNING: " + comment_text(w) + "\n";
   h += "#include \"common/runtime/table.hpp\"\n\n";
   h += fmt::format("namespace {} {{\n\n", opt.name);
   h += fmt::format("inline constexpr ::fopid::runtime::Table<{}, {}> table = {{\n", realization_type(r), items.size());
@@ -219,7 +220,7 @@ std::string header_text(const EmitOptions& opt, const std::vector<EmitItem>& ite
   h += "};\n";
   std::string warn;
   for (const auto& w : opt.warnings) warn += (warn.empty() ? "" : "; ") + w;
-  h += fmt::format("inline constexpr const char* kWarning = \"{}\";  // empty unless emitted with --force\n",
+  h += fmt::format("inline constexpr const char* kWarning = \"{}\";  // empty when emit had nothing to warn about\n",
                    escape_c(warn));
   h += fmt::format("\n}}  // namespace {}\n", opt.name);
   return h;
@@ -234,6 +235,7 @@ nlohmann::json json_document(const EmitOptions& opt, const std::vector<EmitItem>
   doc["transfer_function"] =
       "C(z) = sum over branches of gain * product of sections num(z^-1)/den(z^-1); coefficients in ascending powers of z^-1";
   doc["warnings"] = opt.warnings;
+  if (!opt.profile.is_null()) doc["profile"] = opt.profile;
   // Beside the stored coefficients: what the design was, and what its stored values realise.
   for (std::size_t i = 0; i < items.size(); ++i) {
     const auto& it = items[i];
@@ -242,6 +244,7 @@ nlohmann::json json_document(const EmitOptions& opt, const std::vector<EmitItem>
     d["design"] = it.design;
     d["margins"] = it.margins;
     d["accuracy"] = it.accuracy;
+    if (!it.noise_gain.is_null()) d["noise_gain"] = it.noise_gain;
     const DiscreteController eff = effective(it.quantized);
     for (std::size_t b = 0; b < it.quantized.branches.size(); ++b) {
       json& jb = d["branches"][b];

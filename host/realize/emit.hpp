@@ -23,6 +23,7 @@ struct EmitItem {
   nlohmann::json design;        // gains, orders, band, convention, method (caller's description)
   nlohmann::json margins;       // {"ideal": ..., "sampled": ...}
   nlohmann::json accuracy;      // realised vs float64 discrete vs continuous
+  nlohmann::json noise_gain;    // the realised controller's measurement-noise gain
   QuantizedDesign quantized;    // what is stored
 };
 
@@ -30,7 +31,8 @@ struct EmitOptions {
   std::string name;             // C++ identifier: namespace of the header, file stem
   Realization realization = Realization::float32;
   std::string tool_version;
-  std::vector<std::string> warnings;  // --force: written into the header and the JSON
+  nlohmann::json profile;       // the deployment profile the designs were realised under
+  std::vector<std::string> warnings;  // written into the header (comments and kWarning) and the JSON
 };
 
 // True when `name` is a valid C++ identifier that is not a keyword of C++20.

@@ -27,6 +27,8 @@ ParetoTable parse_pareto_csv(const std::string& text, const std::string& path) {
     throw hosted::InputError("front", fmt::format("'{}' line {}: {}", path, line_no, why));
   };
   ParetoTable t;
+  std::optional<hosted::DeploymentProfile> profile;
+  std::string approximation;
   std::size_t line_no = 0;
   for (std::size_t from = 0; from < text.size();) {
     const std::size_t nl = text.find('\n', from);
@@ -35,6 +37,21 @@ ParetoTable parse_pareto_csv(const std::string& text, const std::string& path) {
     from = nl == std::string::npos ? text.size() : nl + 1;
     ++line_no;
     if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
+    if (line.front() == '#') {
+      hosted::DeploymentProfile p;
+      try {
+        if (hosted::profile_from_comment_line(std::string(line), p)) profile = p;
+      } catch (const hosted::InputError& e) {
+        fail(line_no, e.what());
+      }
+      constexpr std::string_view kFront = "# front: ";
+      if (line.substr(0, kFront.size()) == kFront) {
+        const std::size_t open = line.find("(approx "), close = line.find(')', open);
+        if (open == std::string_view::npos || close == std::string_view::npos) fail(line_no, "front comment without (approx ...)");
+        approximation = std::string(line.substr(open + 8, close - open - 8));
+      }
+      continue;
+    }
     if (t.header.empty()) {
       for (const auto c : hosted::csv_cells(line)) t.header.emplace_back(c);
       continue;
@@ -59,11 +76,17 @@ ParetoTable parse_pareto_csv(const std::string& text, const std::string& path) {
   }
   if (t.header.empty()) throw hosted::InputError("front", fmt::format("'{}' is empty", path));
   if (t.rows.empty()) throw hosted::InputError("front", fmt::format("'{}' has no data rows", path));
+  if (profile && !approximation.empty()) t.origin = FrontOrigin{*profile, approximation};
   return t;
 }
 
-std::string pareto_csv(const std::vector<FrontRow>& front) {
-  std::string s = "wgc_rad_s,pm_deg,kp,ki,kd,lambda,mu,closed_loop_stable,gm_db,wpc_rad_s,min_pm_deg,ms\n";
+std::string pareto_csv(const std::vector<FrontRow>& front, const std::optional<FrontOrigin>& origin) {
+  std::string s;
+  if (origin) {
+    s += hosted::kProfileCommentPrefix + hosted::one_line(origin->profile) + "\n";
+    s += fmt::format("# front: {} (approx {})\n", origin->deployed() ? "deployed" : "ideal", origin->approximation);
+  }
+  s += "wgc_rad_s,pm_deg,kp,ki,kd,lambda,mu,closed_loop_stable,gm_db,wpc_rad_s,min_pm_deg,ms\n";
   for (const auto& row : front) {
     const auto& g = row.gains;
     const auto& r = row.report;

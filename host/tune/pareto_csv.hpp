@@ -3,15 +3,29 @@
 //   wgc_rad_s,pm_deg,kp,ki,kd,lambda,mu,closed_loop_stable,gm_db,wpc_rad_s,min_pm_deg,ms
 // (PID rows carry lambda = mu = 1).  Numbers in shortest round-trip form, so equal runs give
 // byte-identical files; a margin that does not exist is written inf (no phase crossover) or nan.
+// Before the header, two comment lines say what the front is of:
+//   # profile: {"ts_s":0.001,...}        the deployment profile of the run (one_line)
+//   # front: deployed (approx discrete)  or "ideal (approx exact|oustaloup|refined)"
+// The ideal front holds the margins of the continuous loop; the deployed front those of the
+// sampled loop of the controller as deployed under the profile.
 // The writer and the one reader (what `emit --from` picks a design from) are here.
 #include <string>
 #include <vector>
 
+#include <optional>
+
+#include "common/hosted/deployment_profile.hpp"
 #include "host/tune/tune_run.hpp"
 
 namespace fopid::tune {
 
-std::string pareto_csv(const std::vector<FrontRow>& front);
+struct FrontOrigin {
+  hosted::DeploymentProfile profile;
+  std::string approximation;  // exact, oustaloup, refined or discrete
+  bool deployed() const { return approximation == "discrete"; }
+};
+
+std::string pareto_csv(const std::vector<FrontRow>& front, const std::optional<FrontOrigin>& origin = std::nullopt);
 
 // A front file read back: its header and every row's numbers, in the header's order. inf, -inf,
 // nan and an empty cell are kept as such (margins that do not exist); the gains of a row are
@@ -19,11 +33,13 @@ std::string pareto_csv(const std::vector<FrontRow>& front);
 struct ParetoTable {
   std::vector<std::string> header;
   std::vector<std::vector<double>> rows;
+  std::optional<FrontOrigin> origin;  // set when the file records both comment lines
   int col(const std::string& name) const;  // -1 when the header has no such column
 };
 
-// Throws hosted::InputError("front", "PATH line N: ...") for a file that cannot be read whole, an
-// empty one, a cell that is not a number under common/hosted/number_text.hpp, a row whose length
+// Comment lines ('#') other than the two above are skipped. Throws hosted::InputError("front",
+// "PATH line N: ...") for a file that cannot be read whole, a recorded profile that does not
+// parse, an empty file, a cell that is not a number under common/hosted/number_text.hpp, a row whose length
 // differs from the header's, or no data rows.
 ParetoTable read_pareto_csv(const std::string& path);
 // The same on text already read (`path` names it in messages).

@@ -58,6 +58,7 @@ nlohmann::json run_json(const TuneConfig& c, const TuneResult& r) {
       {"max_wgc_rad_s", optional_number(c.constraints.max_wgc_rad_s)},
       {"max_noise_gain", optional_number(c.constraints.max_noise_gain)},
   };
+  cfg["profile"] = hosted::to_json(c.profile);
   if (c.discrete) {
     const auto& d = *c.discrete;
     cfg["approx"] = "discrete";

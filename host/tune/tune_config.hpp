@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/hosted/deployment_profile.hpp"
 #include "host/design/controller.hpp"
 #include "host/design/evaluate.hpp"
 #include "host/design/plant.hpp"
@@ -31,6 +32,9 @@ struct TuneConfig {
   // tune --approx discrete: optimise the sampled loop as deployed (eval.approx gives the Oustaloup
   // order and band of the realised controller).
   std::optional<realize::DiscreteOptions> discrete;
+  // The deployment profile of the run, recorded in run.json and pareto.csv so that `emit --from`
+  // can tell whether a front's margins are those of the controller it will realise.
+  hosted::DeploymentProfile profile;
   std::size_t threads = 1;
   // Size of the external archive that pareto.csv and the per-generation hypervolume come from
   // (optim/archive.hpp); 0: the final population's feasible first front instead.

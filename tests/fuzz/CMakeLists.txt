@@ -87,7 +87,8 @@ if(FOPID_FUZZ_CLANG AND FOPID_CLANGXX AND _fuzzer_rt)
   list(APPEND _scenario_src "${FOPID_SOURCE_ROOT}/hil/runner/scenario.cpp" "${FOPID_SOURCE_ROOT}/hil/runner/assertions.cpp"
        "${FOPID_SOURCE_ROOT}/hil/runner/controller_spec.cpp")
   set(_number_src "${_hosted}/number_text.cpp" "${_hosted}/command_line.cpp")
-  set(_pareto_src "${FOPID_SOURCE_ROOT}/host/tune/pareto_csv.cpp" "${_hosted}/input_file.cpp" "${_hosted}/number_text.cpp")
+  set(_pareto_src "${FOPID_SOURCE_ROOT}/host/tune/pareto_csv.cpp" "${_hosted}/input_file.cpp" "${_hosted}/number_text.cpp"
+      "${_hosted}/deployment_profile.cpp")
   set(_batch_src "${FOPID_SOURCE_ROOT}/host/cli/gains_batch.cpp" "${FOPID_SOURCE_ROOT}/host/cli/output_format.cpp"
       "${_hosted}/number_text.cpp")
   set(_coeff_seed_args "${_fuzz_seeds}/coeffs")

@@ -22,6 +22,7 @@
 #include "common/hosted/command_line.hpp"
 #include "common/hosted/ready_file.hpp"
 #include "common/hosted/coeff_file.hpp"
+#include "common/hosted/deployment_profile.hpp"
 #include "common/hosted/socketcan.hpp"
 #include "firmware/app/app_flags.hpp"
 #include "firmware/app/app_options.hpp"
@@ -47,6 +48,7 @@ void on_signal(int) { g_stop = 1; }
 struct Options {
   std::string iface;
   std::string coeffs;
+  std::string profile;
   std::string mode;
   std::uint64_t max_steps = 0;
   double duration_s = 0.0;
@@ -67,6 +69,10 @@ void add_flags(CLI::App& cli, Options& o) {
   cli.add_option("--coeffs", o.coeffs, "coefficient JSON written by `fopid-tune emit` (float32 or q31)")->required();
   cli.add_option("--mode", o.mode, "lockstep (one step per measurement frame) or realtime")
       ->required()->check(CLI::IsMember({"lockstep", "realtime"}));
+  cli.add_option("--profile", o.profile,
+                 "deployment profile (as for fopid-tune): the coefficient file must have been emitted under it (Ts, "
+                 "realisation, command limits, full scales are compared), and its derivative placement applies "
+                 "unless --derivative is given");
   fw::add_app_flags(cli, o.app);
   cli.add_option("--max-steps", o.max_steps, "stop after N steps (0: run until SIGINT/SIGTERM)");
   cli.add_option("--duration-s", o.duration_s, "stop after this much step time, s (0: no limit)")
@@ -87,6 +93,35 @@ void check_flags(const Options& o) {
   if (!o.app.realtime && o.app.overrun_budget_us >= 0) {
     throw hosted::InputError("--overrun-budget-us",
                              "--overrun-budget-us applies to --mode realtime only (a lockstep step has no wall clock)");
+  }
+}
+
+// The coefficient file against the profile it should have been emitted under; throws
+// hosted::InputError naming --profile and the first field that differs.
+void check_against_profile(const Options& o, const hosted::CoeffFile& file, const hosted::DeploymentProfile& p) {
+  const auto differs = [&](const char* what, double in_profile, double in_file) {
+    throw hosted::InputError("--profile", fmt::format("--profile {}: {} was not emitted under this profile: {} is {} in "
+                                                      "the profile and {} in the coefficient file",
+                                                      o.profile, o.coeffs, what, in_profile, in_file));
+  };
+  if (file.realization != p.realization) {
+    throw hosted::InputError("--profile", fmt::format("--profile {}: {} was not emitted under this profile: realization "
+                                                      "is {} in the profile and {} in the coefficient file",
+                                                      o.profile, o.coeffs, p.realization, file.realization));
+  }
+  // The file stores float32 values of the profile's doubles.
+  if (static_cast<float>(p.ts_s) != file.ts_s) differs("ts_s", p.ts_s, file.ts_s);
+  if (file.realization == "q31") {
+    if (static_cast<float>(p.error_full_scale_pu) != file.error_full_scale) {
+      differs("error_full_scale_pu", p.error_full_scale_pu, file.error_full_scale);
+    }
+    if (static_cast<float>(p.command_full_scale_pu) != file.command_full_scale) {
+      differs("command_full_scale_pu", p.command_full_scale_pu, file.command_full_scale);
+    }
+  }
+  for (std::size_t i = 0; i < file.out_min_pu.size(); ++i) {
+    if (static_cast<float>(p.limit_min_pu) != file.out_min_pu[i]) differs("limits_pu[0]", p.limit_min_pu, file.out_min_pu[i]);
+    if (static_cast<float>(p.limit_max_pu) != file.out_max_pu[i]) differs("limits_pu[1]", p.limit_max_pu, file.out_max_pu[i]);
   }
 }
 
@@ -225,6 +260,13 @@ static int program_main(int argc, char** argv) {
   try {
     check_flags(o);
     const hosted::CoeffFile file = hosted::load_coeff_file(o.coeffs);
+    if (!o.profile.empty()) {
+      const hosted::DeploymentProfile profile = hosted::read_profile_file(o.profile);
+      check_against_profile(o, file, profile);
+      if (cli.count("--derivative") == 0) {
+        o.app.derivative_on = profile.derivative == "measurement" ? fw::DerivativeOn::measurement : fw::DerivativeOn::error;
+      }
+    }
     const fw::AppConfig cfg = configure(o, file);
     if (o.check) return 0;
     return file.realization == "float32" ? run<rt::Float32>(o, file, cfg, file.f32) : run<rt::Q31>(o, file, cfg, file.q31);

@@ -1,3 +1,2 @@
 fopid_add_gtest(test_avr_plant_sim unit test_avr_plant_sim.cpp LIBS fopid_hil_plant)
-fopid_add_gtest(test_measurement_noise unit test_measurement_noise.cpp LIBS fopid_hil_plant)
 fopid_add_gtest(test_signal_profile unit test_signal_profile.cpp LIBS fopid_hil_plant)

@@ -35,7 +35,8 @@ Columns read_csv(const std::string& path) {
   Columns c;
   std::istringstream in(read_text(path));
   std::string line, cell;
-  std::getline(in, line);
+  while (std::getline(in, line) && line.rfind('#', 0) == 0) {
+  }  // simulate's profile and noise lines
   std::istringstream hs(line);
   while (std::getline(hs, cell, ',')) c.names.push_back(cell);
   while (std::getline(in, line)) {

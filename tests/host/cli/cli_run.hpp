@@ -65,13 +65,16 @@ inline std::vector<std::string> csv_fields(const std::string& line) {
   return cols;
 }
 
-// The data rows of a CSV text, its header skipped.
+// The data rows of a CSV text: its '#' comment lines and its header skipped.
 inline std::vector<std::string> csv_rows(const std::string& text) {
   std::istringstream in(text);
   std::string line;
-  std::getline(in, line);
+  while (std::getline(in, line) && line.rfind('#', 0) == 0) {
+  }
   std::vector<std::string> rows;
-  while (std::getline(in, line)) rows.push_back(line);
+  while (std::getline(in, line)) {
+    if (line.rfind('#', 0) != 0) rows.push_back(line);
+  }
   return rows;
 }
 

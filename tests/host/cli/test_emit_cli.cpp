@@ -95,7 +95,7 @@ TEST(CliEmit, BadInputExitsTwoAndWritesNothing) {
   expect_rejected(slow, "unstable", header);
   const CliRun forced = run(slow + " --force");
   ASSERT_EQ(forced.code, 0) << forced.err;
-  EXPECT_NE(slurp(header).find("WARNING (--force)"), std::string::npos);
+  EXPECT_NE(slurp(header).find("WARNING: "), std::string::npos);
 }
 
 TEST(CliEmit, PickFromFront) {

@@ -132,11 +132,11 @@ TEST(CliEvaluate, BatchKeepsGoingAndReportsErrors) {
   EXPECT_FALSE(std::getline(in, extra));
   EXPECT_EQ(header.rfind("kp,ki,kd,wgc_rad_s,pm_deg,wpc_rad_s,gm_db", 0), 0u) << header;
   EXPECT_NE(header.find("closed_loop_stable"), std::string::npos);
-  EXPECT_EQ(header.substr(header.size() - 6), ",error");
+  EXPECT_EQ(header.substr(header.size() - 17), ",noise_gain,error");
   EXPECT_NE(l1.find(",3.407"), std::string::npos) << l1;  // A2: 3.40643 rad/s
   EXPECT_NE(l2.find(",false,"), std::string::npos) << l2;  // (10, 10, 0) unstable
   EXPECT_NE(l3.find("'oops' is not a number"), std::string::npos) << l3;
-  EXPECT_NE(l4.find("needs 3 values"), std::string::npos) << l4;
+  EXPECT_NE(l4.find("2 fields, the header has 3"), std::string::npos) << l4;
   const auto commas = [](const std::string& s) { return std::count(s.begin(), s.end(), ','); };
   EXPECT_EQ(commas(l1), commas(header));
   EXPECT_EQ(commas(l3), commas(header));
@@ -158,7 +158,7 @@ TEST(CliEvaluate, OutputFileWrittenAtomically) {
 
 TEST(CliEvaluate, PlantFileAndNoSplitChangeTheAnswer) {
   const std::string b1 = "evaluate --controller fopid --format json "
-                         "--gains 0.963224,0.359946,0.281638,0.549116,1.830795 --approx oustaloup";
+                         "--gains 0.963224,0.359946,0.281638,0.549116,1.830795 --approx oustaloup --band 0.01,100";
   const auto base = nlohmann::json::parse(run(b1).out);
   // three times the exciter gain (the paper's robustness experiment raises the loop gain)
   const fs::path plant = write("k3.json", R"({"exciter": {"gain": 3.0}})");

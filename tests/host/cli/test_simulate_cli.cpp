@@ -7,39 +7,91 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_run.hpp"
 
 using namespace fopid::test;
 
-TEST(CliSimulate, WritesOneRowPerPeriod) {
+struct Trace {
+  std::vector<std::string> comments;
+  std::string header;
+  std::vector<std::vector<double>> rows;
+};
+
+Trace read_trace(const fs::path& path) {
+  Trace t;
+  std::istringstream in(slurp(path));
+  std::string line;
+  while (std::getline(in, line) && line.rfind('#', 0) == 0) t.comments.push_back(line);
+  t.header = line;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::string f;
+    std::vector<double> row;
+    while (std::getline(ls, f, ',')) row.push_back(std::stod(f));
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+TEST(CliSimulate, WritesOneRowPerPeriodAndItsProfile) {
   const fs::path out = scratch() / "b2.csv";
   const auto r = run("simulate --controller pid --gains 0.077937,0.026848,0.40557 --duration 2 --step 0.1:1 "
                      "--step 1.5:1.05 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_TRUE(r.out.empty());
-  std::istringstream in(slurp(out));
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line, "t_s,setpoint_pu,terminal_voltage_pu,measured_pu,field_cmd_pu,applied_field_pu");
-  int rows = 0;
-  double sp_at_1_6 = 0.0, max_lsb_residue = 0.0;
-  while (std::getline(in, line)) {
-    ++rows;
-    std::stringstream ls(line);
-    std::string f;
-    double cols[6];
-    for (double& c : cols) {
-      std::getline(ls, f, ',');
-      c = std::stod(f);
-    }
-    if (rows == 1601) sp_at_1_6 = cols[1];
+  const Trace t = read_trace(out);
+  ASSERT_EQ(t.comments.size(), 2u);
+  EXPECT_EQ(t.comments[0].rfind("# profile: {\"ts_s\":0.001,\"realization\":\"float32\"", 0), 0u) << t.comments[0];
+  EXPECT_EQ(t.header, "t_s,target_pu,setpoint_pu,terminal_voltage_pu,measured_pu,field_cmd_pu,applied_field_pu");
+  ASSERT_EQ(t.rows.size(), 2000u);
+  EXPECT_NEAR(t.rows[1600][1], 1.05, 2.4e-7);  // the target as the DBC carries it, LSB 2^-22 pu
+  double max_lsb_residue = 0.0;
+  for (const auto& row : t.rows) {
     // The command went through the DBC's field signal (0.001 pu LSB).
-    max_lsb_residue = std::max(max_lsb_residue, std::abs(cols[4] * 1000.0 - std::round(cols[4] * 1000.0)));
+    max_lsb_residue = std::max(max_lsb_residue, std::abs(row[5] * 1000.0 - std::round(row[5] * 1000.0)));
   }
-  EXPECT_EQ(rows, 2000);
-  EXPECT_DOUBLE_EQ(sp_at_1_6, 1.05);
   EXPECT_LT(max_lsb_residue, 1e-3);
+  // The summary names the step's figures (B2 settles within the run: a finite settling time).
+  EXPECT_NE(r.out.find("step at 0.1 s to 1 pu: overshoot"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("field command: RMS"), std::string::npos) << r.out;
+}
+
+TEST(CliSimulate, TheSetpointColumnIsTheRateLimitedRamp) {
+  const fs::path out = scratch() / "ramp.csv";
+  const auto r = run("simulate --controller pid --gains 0.077937,0.026848,0.40557 --duration 1 --step 0.1:1 "
+                     "--setpoint-rate 2 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Trace t = read_trace(out);
+  ASSERT_EQ(t.rows.size(), 1000u);
+  // 2 pu/s from 0 at t = 0.1 s: 0.5 pu 0.25 s later, 1 pu from t = 0.6 s on; the target is the step.
+  EXPECT_NEAR(t.rows[350][2], 0.502, 1e-5);  // 251 float32 steps of 0.002 pu
+  EXPECT_DOUBLE_EQ(t.rows[350][1], 1.0);
+  EXPECT_DOUBLE_EQ(t.rows[700][2], 1.0);
+}
+
+TEST(CliSimulate, SensorNoiseMovesTheMeasurementAndTheSeedRepeatsIt) {
+  const fs::path a = scratch() / "noise_a.csv", b = scratch() / "noise_b.csv", c = scratch() / "quiet.csv";
+  const std::string base = "simulate --controller pid --gains 0.077937,0.026848,0.40557 --duration 0.5 ";
+  ASSERT_EQ(run(base + "--sensor-noise 0.001 --noise-seed 3 --out " + a.string()).code, 0);
+  ASSERT_EQ(run(base + "--sensor-noise 0.001 --noise-seed 3 --out " + b.string()).code, 0);
+  ASSERT_EQ(run(base + "--out " + c.string()).code, 0);
+  const Trace ta = read_trace(a), tb = read_trace(b), tc = read_trace(c);
+  EXPECT_EQ(slurp(a), slurp(b));
+  double sq = 0.0;
+  for (std::size_t k = 0; k < ta.rows.size(); ++k) sq += std::pow(ta.rows[k][4] - tc.rows[k][4], 2);
+  // The noise reaches the loop, so the two traces differ by more than the noise alone: bound the
+  // measured-minus-measured RMS loosely around the 1e-3 pu standard deviation.
+  const double rms = std::sqrt(sq / static_cast<double>(ta.rows.size()));
+  EXPECT_GT(rms, 0.5e-3);
+  EXPECT_LT(rms, 2e-3);
+}
+
+TEST(CliSimulate, WarnsWhenTheCommandSaturates) {
+  const fs::path out = scratch() / "sat.csv";
+  const auto r = run("simulate --controller pid --gains 8,2,0.4 --duration 1 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: the field command sits at its limits [-5, 5] pu"), std::string::npos) << r.err;
 }
 
 TEST(CliSimulate, BadInputExitsTwoAndWritesNothing) {
@@ -58,6 +110,10 @@ TEST(CliSimulate, BadInputExitsTwoAndWritesNothing) {
       {"simulate --ts 0.01 --band 0.01,1000" + g, "Nyquist"},
       {"simulate --field-limits 5,-5" + g, "--field-limits"},
       {"simulate --setpoint-rate -1" + g, "--setpoint-rate"},
+      {"simulate --sensor-noise -0.001" + g, "--sensor-noise"},
+      {"simulate --sensor-noise 2" + g, "--sensor-noise"},
+      {"simulate --derivative kick" + g, "--derivative"},
+      {"simulate --profile /nonexistent/profile.json" + g, "profile"},
       {"simulate --gains 1,1,1,1.5,1.5 --out " + out.string(), "lambda"},
   };
   for (const auto& c : cases) {

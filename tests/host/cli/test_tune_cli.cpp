@@ -25,6 +25,13 @@ std::set<std::string> listing(const fs::path& dir) {
   return names;
 }
 
+// A front file after its two comment lines (profile and origin), which are checked where they matter.
+std::string table_of(const std::string& csv) {
+  std::size_t at = 0;
+  while (at < csv.size() && csv[at] == '#') at = csv.find('\n', at) + 1;
+  return csv.substr(at);
+}
+
 }  // namespace
 
 TEST(CliTune, SameSeedByteIdenticalAcrossRunsAndThreads) {
@@ -39,7 +46,9 @@ TEST(CliTune, SameSeedByteIdenticalAcrossRunsAndThreads) {
   EXPECT_GT(ref.size(), 100u);
   EXPECT_EQ(ref, slurp(d / "t1b" / "pareto.csv"));
   EXPECT_EQ(ref, slurp(d / "t2" / "pareto.csv"));
-  EXPECT_EQ(ref.substr(0, ref.find('\n')),
+  EXPECT_EQ(ref.rfind("# profile: {\"ts_s\":0.001,", 0), 0u) << ref.substr(0, 200);
+  EXPECT_NE(ref.find("\n# front: ideal (approx exact)\n"), std::string::npos);
+  EXPECT_EQ(table_of(ref).substr(0, table_of(ref).find('\n')),
             "wgc_rad_s,pm_deg,kp,ki,kd,lambda,mu,closed_loop_stable,gm_db,wpc_rad_s,min_pm_deg,ms");
   EXPECT_TRUE(fs::exists(d / "t2" / "pareto.png"));
   EXPECT_TRUE(a.out.empty());
@@ -65,7 +74,7 @@ TEST(CliTune, PaperSettingsFrontDominatesTable1Fopid) {
   EXPECT_GT(j["hypervolume"]["final"].get<double>(), 0.0);
   EXPECT_EQ(j["evaluations"].get<int>(), 200 + 150 * 170);
   // Independent check of the dominance claim from pareto.csv itself.
-  std::istringstream csv(slurp(d / "pareto.csv"));
+  std::istringstream csv(table_of(slurp(d / "pareto.csv")));
   std::string line;
   std::getline(csv, line);
   const double table1[3][2] = {{5.30366, 114.23}, {48.91055, 79.09}, {111.1908, 48.28}};
@@ -89,7 +98,7 @@ TEST(CliTune, PidAndFopidFrontsShareOnePlot) {
   EXPECT_NE(gp.find("pareto_fopid.csv"), std::string::npos);
   EXPECT_TRUE(fs::exists(d / "pareto.png"));
   // PID rows carry lambda = mu = 1.
-  std::istringstream csv(slurp(d / "pareto_pid.csv"));
+  std::istringstream csv(table_of(slurp(d / "pareto_pid.csv")));
   std::string line;
   std::getline(csv, line);
   ASSERT_TRUE(std::getline(csv, line));
@@ -189,6 +198,14 @@ TEST(CliTune, DiscreteFrontIsTheDeployedLoopsAndDeterministic) {
     ++k;
   }
   EXPECT_EQ(k, rows.size());
+  // The front file itself is a batch file: the same rows, the same figures.
+  const auto direct = run("evaluate --controller fopid --approx discrete --ts 1e-3 --realization float32 "
+                          "--band 0.01,1000 --batch " + (d / "d1" / "pareto.csv").string());
+  ASSERT_EQ(direct.code, 0) << direct.err;
+  EXPECT_EQ(direct.out, e.out);
+  // The deployed front says so, and so does its run record.
+  EXPECT_NE(front.find("\n# front: deployed (approx discrete)\n"), std::string::npos);
+  EXPECT_EQ(j["config"]["profile"]["realization"], "float32");
 }
 
 TEST(CliStudy, WritesStatisticsAndBoxPlot) {

@@ -171,7 +171,7 @@ TEST(Emit, JsonCarriesChecksumAndForceWarning) {
   const auto its = items(fr::Realization::q31);
   const auto j = fr::json_document(opt, its);
   const std::string h = fr::header_text(opt, its);
-  EXPECT_NE(h.find("WARNING (--force): sampled loop unstable"), std::string::npos);
+  EXPECT_NE(h.find("WARNING: sampled loop unstable"), std::string::npos);
   EXPECT_EQ(j["warnings"][0], "sampled loop unstable");
   char buf[16];
   std::snprintf(buf, sizeof buf, "0x%08x", fr::table_checksum(opt, its));

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <random>
 
-namespace fopid::hil {
+namespace fopid::hosted {
 
 class MeasurementNoise {
  public:
@@ -22,4 +22,4 @@ class MeasurementNoise {
   double spare_ = 0.0;
 };
 
-}  // namespace fopid::hil
+}  // namespace fopid::hosted

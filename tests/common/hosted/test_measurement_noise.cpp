@@ -2,11 +2,11 @@
 
 #include <cmath>
 
-#include "hil/plant/measurement_noise.hpp"
+#include "common/hosted/measurement_noise.hpp"
 
 namespace {
 
-using fopid::hil::MeasurementNoise;
+using fopid::hosted::MeasurementNoise;
 
 TEST(MeasurementNoise, HasTheRequestedMomentsWithinSamplingError) {
   MeasurementNoise n(0.01, 42);

@@ -1,9 +1,9 @@
-#include "hil/plant/measurement_noise.hpp"
+#include "common/hosted/measurement_noise.hpp"
 
 #include <cmath>
 #include <numbers>
 
-namespace fopid::hil {
+namespace fopid::hosted {
 
 double MeasurementNoise::uniform_open01() {
   // 53 random bits mapped to (0, 1): never 0, so log() below is finite.
@@ -26,4 +26,4 @@ double MeasurementNoise::next_pu() {
   return std_pu_ * r * std::cos(angle);
 }
 
-}  // namespace fopid::hil
+}  // namespace fopid::hosted
