@@ -55,14 +55,14 @@ GP
 
 step "pick the deployed design with the highest crossover at >= 65 deg phase margin; emit it"
 rm -rf "$out/ctrl"
-emit() {  # FRONT PICK NAME REALIZATION
-  "$bin/fopid-tune" emit --controller fopid --from "$1" --pick "$2" --ts 0.001 --realization "$4" \
-    --order 5 --band 0.01,1000 --limits=-5,5 --name "$3" --out "$out/ctrl"
+emit() {  # FRONT PICK NAME [FLAGS...]: under the default deployment profile unless FLAGS change it
+  "$bin/fopid-tune" emit --controller fopid --from "$1" --pick "$2" --name "$3" --out "$out/ctrl" "${@:4}"
 }
-emit "$out/tune-deployed/pareto.csv" pm=65 avr_design float32
-emit "$out/tune-deployed/pareto.csv" pm=65 avr_design_q31 q31
-# For contrast: the ideal front's pick at 75 deg, deployed the same way.
-emit "$out/tune/pareto_fopid.csv" pm=75 avr_ideal float32
+emit "$out/tune-deployed/pareto.csv" pm=65 avr_design --strict
+# The Q31 build realises the same front under another profile: its rows are scored again as deployed.
+emit "$out/tune-deployed/pareto.csv" pm=65 avr_design_q31 --realization q31 --rescore --strict
+# For contrast: the ideal front's pick at 75 deg, deployed the same way; emit says what is wrong with it.
+emit "$out/tune/pareto_fopid.csv" pm=75 avr_ideal 2>&1
 echo "header: $out/ctrl/avr_design.h   (and avr_design.json, avr_design_q31.h, avr_ideal.h)"
 
 step "build the controller: STM32F407 (float32) and STM32F103 (Q31) images with this design"

@@ -45,7 +45,8 @@ inline void add_app_flags(CLI::App& cli, AppOptions& o) {
       ->default_str("error");
   cli.add_option("--overrun-budget-us", o.overrun_budget_us,
                  "realtime: loop time above this is an overrun fault (default: one period)")
-      ->check(CLI::Range(0L, 10000000L));
+      ->check(CLI::Range(0L, 10000000L))
+      ->default_str("one period");
 }
 
 // The flag that sets an AppConfig field, for messages about a configuration first_invalid_field()

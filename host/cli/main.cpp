@@ -53,12 +53,15 @@ static int program_main(int argc, char** argv) {
   help->add_option("command", *topic, "subcommand to explain");
   help->callback([&app, topic] {
     if (topic->empty()) {
-      std::fputs(app.help().c_str(), stdout);
+      // help() would describe the subcommand parsed last, `help` itself.
+      std::fputs(app.get_formatter()->make_help(&app, app.get_name(), CLI::AppFormatMode::Normal).c_str(), stdout);
       return;
     }
     for (const auto& c : kSubcommands) {
       if (*topic == c.name) {
-        std::fputs(app.get_subcommand(c.name)->help().c_str(), stdout);
+        const CLI::App* sub = app.get_subcommand(c.name);
+        const std::string usage = app.get_name() + " " + c.name;
+        std::fputs(sub->get_formatter()->make_help(sub, usage, CLI::AppFormatMode::Normal).c_str(), stdout);
         return;
       }
     }

@@ -99,7 +99,7 @@ void check_flags(const Options& o) {
 // The coefficient file against the profile it should have been emitted under; throws
 // hosted::InputError naming --profile and the first field that differs.
 void check_against_profile(const Options& o, const hosted::CoeffFile& file, const hosted::DeploymentProfile& p) {
-  const auto differs = [&](const char* what, double in_profile, double in_file) {
+  const auto differs = [&](const char* what, double in_profile, float in_file) {
     throw hosted::InputError("--profile", fmt::format("--profile {}: {} was not emitted under this profile: {} is {} in "
                                                       "the profile and {} in the coefficient file",
                                                       o.profile, o.coeffs, what, in_profile, in_file));

@@ -218,3 +218,81 @@ TEST(CliEmit, ControlBytesInAPickDoNotBreakTheHeader) {
   EXPECT_EQ(h.find('\r'), std::string::npos) << "a raw CR in the header";
   EXPECT_TRUE(header_compiles(out / "cr.h")) << slurp(out / "compile.err");
 }
+
+namespace {
+
+// A front file as tune writes one: the profile line, the origin line, the table.
+std::string front_text(const std::string& profile_json, const std::string& approx, const std::string& table) {
+  return "# profile: " + profile_json + "\n# front: " + (approx == "discrete" ? "deployed" : "ideal") +
+         " (approx " + approx + ")\n" + table;
+}
+
+const std::string kDefaultProfile =
+    R"({"ts_s":0.001,"realization":"float32","method":"tustin","prewarp_rad_s":0.0,"order":5,)"
+    R"("band_rad_s":[0.01,1000.0],"rolloff_rad_s":0.0,"delay_samples":1,"limits_pu":[-5.0,5.0],)"
+    R"("error_full_scale_pu":1.0,"command_full_scale_pu":5.0,"derivative":"error"})";
+
+}  // namespace
+
+// B1 from the ideal front at pm >= 75: its ideal PM is 79.1 deg, the deployed loop's about 71 deg,
+// and its noise gain far above 1000. emit writes it, but says all three, on stderr and in the JSON;
+// --strict refuses it and writes nothing.
+TEST(CliEmit, APickFromTheIdealFrontWarnsWhatTheDeployedLoopMisses) {
+  const fs::path out = scratch() / "honest";
+  const fs::path front = write_front("ideal_front.csv", front_text(kDefaultProfile, "exact", kTwoRowFront));
+  const std::string args = "emit --controller fopid --from " + front.string() + " --pick pm=75 --name b1 --out " + out.string();
+  const CliRun r = run(args);
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* what : {"warning: picked from the ideal front (approx exact)", "asked for PM >= 75 deg, the deployed loop has",
+                           "noise gain", "more than 0.1 pu"}) {
+    EXPECT_NE(r.err.find(what), std::string::npos) << what << "\n" << r.err;
+  }
+  const auto j = nlohmann::json::parse(slurp(out / "b1.json"));
+  EXPECT_EQ(j["warnings"].size(), 3u) << j["warnings"].dump();
+  const double noise = j["designs"][0]["noise_gain"]["max_gain"].get<double>();
+  EXPECT_GT(noise, 1000.0);
+  EXPECT_LT(j["designs"][0]["margins"]["sampled"]["pm_deg"].get<double>(), 75.0);
+  EXPECT_EQ(j["profile"], nlohmann::json::parse(kDefaultProfile));
+  EXPECT_NE(slurp(out / "b1.h").find("// Deployment profile: {"), std::string::npos);
+
+  const fs::path strict_out = scratch() / "honest_strict";
+  const CliRun s = run("emit --controller fopid --from " + front.string() + " --pick pm=75 --strict --name b1 --out " +
+                       strict_out.string());
+  EXPECT_EQ(s.code, 2);
+  EXPECT_TRUE(s.out.empty());
+  EXPECT_NE(s.err.find("--strict: picked from the ideal front"), std::string::npos) << s.err;
+  EXPECT_FALSE(fs::exists(strict_out / "b1.h"));
+  EXPECT_FALSE(fs::exists(strict_out / "b1.json"));
+}
+
+TEST(CliEmit, ADesignWithoutIntegralActionIsFlagged) {
+  const fs::path out = scratch() / "no_integral";
+  const CliRun pid = run("emit --controller pid --gains 0.5,0,0.2 --name p --out " + out.string());
+  ASSERT_EQ(pid.code, 0) << pid.err;
+  EXPECT_NE(pid.err.find("no integral action (ki = 0)"), std::string::npos) << pid.err;
+  const CliRun fopid = run("emit --controller fopid --gains 0.5,0.3,0.2,0,1.2 --name f --out " + out.string());
+  ASSERT_EQ(fopid.code, 0) << fopid.err;
+  EXPECT_NE(fopid.err.find("no integral action (lambda = 0)"), std::string::npos) << fopid.err;
+  expect_usage_error("emit --controller pid --gains 0.5,0,0.2 --strict --name p2 --out " + out.string(), "no integral action");
+  EXPECT_FALSE(fs::exists(out / "p2.h"));
+}
+
+// A front computed at 2 ms is not this 1 ms controller's: refused, naming what differs; --rescore
+// scores its rows as deployed under this profile and picks on those figures.
+TEST(CliEmit, AFrontOfAnotherProfileIsRefusedUnlessRescored) {
+  const fs::path out = scratch() / "rescore";
+  std::string other = kDefaultProfile;
+  other.replace(other.find("0.001"), 5, "0.002");
+  const fs::path front = write_front("front_2ms.csv", front_text(other, "discrete", kTwoRowFront));
+  const std::string base = "emit --controller fopid --from " + front.string() + " --pick pm=60 --name r --out " + out.string();
+  expect_usage_error(base, "another deployment profile (it differs in ts_s)");
+  EXPECT_FALSE(fs::exists(out / "r.h"));
+  const CliRun r = run(base + " --rescore");
+  ASSERT_EQ(r.code, 0) << r.err;
+  // Scored at 1 ms, B1 keeps about 71 deg and C1 falls below 60 deg: the pick is B1 (row 1),
+  // whatever the file's own figures said.
+  const auto j = nlohmann::json::parse(slurp(out / "r.json"));
+  EXPECT_DOUBLE_EQ(j["designs"][0]["design"]["gains"]["kp"].get<double>(), 0.963224);
+  EXPECT_GE(j["designs"][0]["margins"]["sampled"]["pm_deg"].get<double>(), 60.0);
+  EXPECT_EQ(r.err.find("asked for PM"), std::string::npos) << r.err;
+}

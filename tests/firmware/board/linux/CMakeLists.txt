@@ -1,5 +1,5 @@
 fopid_add_gtest(test_rx_filters unit test_rx_filters.cpp LIBS fopid_board_linux fopid_test_dbc_reader)
 fopid_add_gtest(test_jitter_stats unit test_jitter_stats.cpp LIBS fopid_board_linux)
 fopid_add_gtest(test_linux_hal unit test_linux_hal.cpp LIBS fopid_board_linux)
-fopid_add_gtest(test_fopid_ctrl_cli cli test_fopid_ctrl_cli.cpp LIBS nlohmann_json::nlohmann_json fopid_common)
+fopid_add_gtest(test_fopid_ctrl_cli cli test_fopid_ctrl_cli.cpp LIBS nlohmann_json::nlohmann_json fopid_common fopid_hosted)
 add_dependencies(test_fopid_ctrl_cli fopid-ctrl)

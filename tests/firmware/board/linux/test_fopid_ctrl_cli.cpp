@@ -14,7 +14,9 @@
 #include <sstream>
 #include <string>
 
+#include "common/hosted/deployment_profile.hpp"
 #include "common/hosted/text_file.hpp"
+#include "firmware/app/app_options.hpp"
 #include "tests/common/hosted/coeff_fixture.hpp"
 #include "tests/common/hosted/kernel_can.hpp"
 
@@ -107,6 +109,33 @@ TEST(FopidCtrlCli, NonCanInterfaceOrKernelWithoutCanIsReported) {
     EXPECT_EQ(r.code, 1);
     EXPECT_NE(r.err.find("no SocketCAN support"), std::string::npos) << r.err;
   }
+}
+
+// The committed default design was emitted under the default profile: --check accepts it under
+// that profile and refuses it, naming the field, under a profile it was not emitted under.
+TEST(FopidCtrlCli, ACoefficientFileIsCheckedAgainstItsProfile) {
+  const std::string coeffs = std::string(FOPID_SOURCE_DIR) + "/firmware/board/default-design/avr_default_f32.json";
+  const auto with_profile = [&](const std::string& edit) {
+    auto j = nlohmann::json::parse(fopid::hosted::profile_file_text(fopid::hosted::DeploymentProfile{}));
+    if (!edit.empty()) j.merge_patch(nlohmann::json::parse(edit));
+    const std::string path = std::string(FOPID_BINARY_DIR) + "/cli_profile_" + std::to_string(::getpid()) + ".json";
+    std::ofstream(path) << j.dump();
+    return run("--can vcan0 --coeffs " + coeffs + " --mode lockstep --check --profile " + path);
+  };
+  const CliRun same = with_profile("");
+  EXPECT_EQ(same.code, 0) << same.err;
+  expect_usage_error(with_profile(R"({"ts_s": 0.002})"), "ts_s is 0.002 in the profile and 0.001 in the coefficient file");
+  expect_usage_error(with_profile(R"({"realization": "q31"})"), "realization is q31 in the profile and float32");
+  expect_usage_error(with_profile(R"({"limits_pu": [-3, 3]})"), "limits_pu[0]");
+  expect_usage_error(with_profile(R"({"bogus": 1})"), "profile.bogus is not a profile key");
+  expect_usage_error(run("--can vcan0 --coeffs " + coeffs + " --mode lockstep --check --profile /nonexistent.json"),
+                     "cannot read profile file");
+}
+
+// fopid-ctrl and fopid-tune leave the derivative where the one profile puts it by default.
+TEST(FopidCtrlCli, TheApplicationsDefaultDerivativeIsTheProfiles) {
+  EXPECT_EQ(fopid::hosted::DeploymentProfile{}.derivative, "error");
+  EXPECT_EQ(fopid::fw::AppOptions{}.derivative_on, fopid::fw::DerivativeOn::error);
 }
 
 TEST(FopidCtrlCli, HelpDocumentsFramesAndTiming) {
