@@ -34,16 +34,17 @@ static int program_main(int argc, char** argv) {
     std::fprintf(stderr, "fopid-hil-plant: %s\n", error.c_str());
     return 2;
   }
+  // The interface first: a refused run leaves no results folder behind.
+  fopid::hosted::SocketCan sock;
+  if (const int code =
+          sock.open_or_exit_code(iface, fopid::hosted::OpenOptions{.filters = {}, .timestamps = true, .blocking_send = true}, "fopid-hil-plant")) {
+    return code;
+  }
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) {
     std::fprintf(stderr, "fopid-hil-plant: cannot create %s: %s\n", out_dir.c_str(), ec.message().c_str());
     return 2;
-  }
-  fopid::hosted::SocketCan sock;
-  if (const int code =
-          sock.open_or_exit_code(iface, fopid::hosted::OpenOptions{.filters = {}, .timestamps = true, .blocking_send = true}, "fopid-hil-plant")) {
-    return code;
   }
   // A plant that falls behind (a loaded machine, real time in a UML guest) must not lose the
   // controller's frames: 4 MiB holds seconds of this bus.

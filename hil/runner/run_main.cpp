@@ -29,16 +29,24 @@ static int program_main(int argc, char** argv) {
   CLI::App app{"fopid-hil-run: SIL scenarios of the AVR controller over a virtual CAN bus"};
   fopid::hil::BatchOptions opt;
   std::string coeffs_dir;
+  std::string coeffs_file;
   std::vector<std::string> paths;
   bool no_plot = false;
+  bool check_only = false;
   app.add_option("--out", opt.out_dir, "results directory")->required();
   app.add_option("--ctrl", opt.ctrl_path, "fopid-ctrl executable (default: next to this program)");
   app.add_option("--coeffs-dir", coeffs_dir, "resolve relative controller.coeffs paths against this folder");
+  app.add_option("--coeffs", coeffs_file,
+                 "run every scenario with this coefficient file (from `fopid-tune emit`) instead of its controller.coeffs")
+      ->excludes("--coeffs-dir");
   app.add_option("--sandbox", opt.sandbox_mode,
                  "vcan sandbox backend: auto, host, uml or qemu (default: FOPID_SANDBOX_MODE, else auto)")
       ->check(CLI::IsMember({"auto", "host", "uml", "qemu"}));
   app.add_option("--timeout", opt.timeout_s, "sandbox time limit, seconds")->check(CLI::Range(1, 36000));
   app.add_flag("--no-plot", no_plot, "skip the gnuplot step plots");
+  app.add_flag("--check", check_only,
+               "check the scenarios, the coefficient files and the controller arguments, then exit without booting "
+               "anything (0: they would run, 2: they would be refused)");
   std::string bus_log = "batched";
   app.add_option("--bus-log", bus_log,
                  "who records the whole bus into bus.log: batched (fopid-bus-record), candump, or none (frames.log stays)")
@@ -68,6 +76,9 @@ static int program_main(int argc, char** argv) {
       return 2;
     }
   }
+  if (!coeffs_file.empty()) {
+    for (auto& s : scenarios) s.coeffs_path = fs::absolute(coeffs_file).lexically_normal().string();
+  }
   // Everything the guest would refuse is refused here, before a sandbox boots: the scenario's
   // keys and assertions above, the coefficient file (checksum, validate) and the controller's
   // arguments by fopid-ctrl itself.
@@ -83,6 +94,7 @@ static int program_main(int argc, char** argv) {
       return 2;
     }
   }
+  if (check_only) return 0;
   opt.out_dir = fs::absolute(opt.out_dir).lexically_normal().string();
   fopid::hil::BatchResult result;
   std::string error;

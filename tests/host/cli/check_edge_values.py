@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Every numeric option of every fopid-tune subcommand, and of fopid-ctrl, at the edges of the
-number line.
+"""Every numeric option of every program a user starts (fopid-tune's subcommands, fopid-ctrl,
+fopid-hil-run, fopid-hil-plant, fopid-bus-record) at the edges of the number line.
 
 The options are read from each subcommand's --help (CLI11 prints INT, UINT or FLOAT after the
 flag), so an option added later is covered without editing this file; the comma-separated number
@@ -21,10 +21,16 @@ TIMEOUT_S = 30
 EDGES = ["-1", "0", "-0", "4.9e-324", "1e308", "-1e308", "1e309", "inf", "nan",
          "9223372036854775808", "18446744073709551616", "9" * (100 * 1024)]
 
-# A quick, valid run of each command; OUT is the path it writes, COEFFS a valid coefficient file.
-# fopid-ctrl runs with --check: the arguments and the file are judged exactly as for a run.
+# A quick, valid run of each command; OUT is the path it writes, COEFFS a valid coefficient file,
+# SCENARIO a valid scenario. fopid-ctrl and fopid-hil-run run with --check: the arguments and the
+# files are judged exactly as for a run, and nothing boots. fopid-hil-plant and fopid-bus-record
+# are given an interface that does not exist: a value they accept ends in exit 2 for the
+# interface, after the numbers were judged, with nothing created.
 BASE = {
     ("fopid-ctrl", None): ["--can", "vcan0", "--coeffs", "COEFFS", "--mode", "lockstep", "--check", "--stats", "OUT"],
+    ("fopid-hil-run", None): ["--check", "--coeffs", "COEFFS", "--out", "OUT", "SCENARIO"],
+    ("fopid-hil-plant", None): ["--scenario", "SCENARIO", "--iface", "fopidnone9", "--out", "OUT"],
+    ("fopid-bus-record", None): ["--iface", "fopidnone9", "--out", "OUT"],
     "evaluate": ["--controller", "pid", "--gains", "1,0.3,0.2", "-o", "OUT"],
     "tune": ["--controller", "pid", "--pop", "8", "--gen", "1", "--elite", "2", "--refine", "0", "--archive", "0",
              "--no-corners", "--threads", "1", "--quiet", "--out", "OUT"],
@@ -66,10 +72,11 @@ def with_option(base, flag, value):
     return args + [flag, value]
 
 
-def one_case(bin_dir, work, coeffs, key, flag, pattern, edge, n):
+def one_case(bin_dir, work, coeffs, scenario, key, flag, pattern, edge, n):
     out = os.path.join(work, f"case{n}", "out")
     os.makedirs(os.path.dirname(out), exist_ok=True)
-    args = [a.replace("OUT", out).replace("COEFFS", coeffs) for a in with_option(BASE[key], flag, pattern.format(edge))]
+    args = [a.replace("OUT", out).replace("COEFFS", coeffs).replace("SCENARIO", scenario)
+            for a in with_option(BASE[key], flag, pattern.format(edge))]
     cmd = command(bin_dir, key)
     shown = f"{' '.join(os.path.basename(c) for c in cmd)} {flag} {pattern.format(edge if len(edge) < 30 else '9...(100 kB)')}"
     try:
@@ -93,20 +100,21 @@ def one_case(bin_dir, work, coeffs, key, flag, pattern, edge, n):
 def main():
     bin_dir, work, source = sys.argv[1], sys.argv[2], sys.argv[3]
     coeffs = os.path.join(source, "firmware", "board", "default-design", "avr_default_f32.json")
+    scenario = os.path.join(source, "hil", "scenarios", "b1_step.json")
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     cases = []
     for key in BASE:
         opts = numeric_options(command(bin_dir, key))
         name = " ".join(os.path.basename(c) for c in command(bin_dir, key))
-        if len(opts) < 3:
+        if len(opts) < (1 if key[0] in ("fopid-hil-run", "fopid-hil-plant", "fopid-bus-record") else 3):
             print(f"{name}: only {len(opts)} numeric options found in --help; the parser is out of date")
             return 1
         print(f"{name}: {len(opts)} numeric options: {' '.join(f for f, _ in opts)}")
         cases += [(key, f, p, e) for f, p in opts for e in EDGES]
     failures = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
-        for res in pool.map(lambda ic: one_case(bin_dir, work, coeffs, *ic[1], ic[0]), enumerate(cases)):
+        for res in pool.map(lambda ic: one_case(bin_dir, work, coeffs, scenario, *ic[1], ic[0]), enumerate(cases)):
             if res:
                 failures.append(res)
     print(f"{len(cases)} runs, {len(failures)} failures")
