@@ -14,7 +14,7 @@ function(fopid_add_gtest name label)
   gtest_discover_tests(${name} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(sub arch deps common host firmware hil fuzz install)
+foreach(sub arch deps common host firmware hil fuzz install docs)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
     add_subdirectory(${sub})
   endif()

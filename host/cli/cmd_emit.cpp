@@ -220,12 +220,12 @@ std::vector<std::string> design_warnings(const Candidate& c, bool pid, const rea
   std::vector<std::string> w;
   const auto& r = ev.report;
   if (!std::isnan(c.asked_pm_deg) && !(r.pm_deg >= c.asked_pm_deg)) {
-    w.push_back(fmt::format("{}: asked for PM >= {} deg, the deployed loop has {} deg", c.label, c.asked_pm_deg,
-                            format_number(r.pm_deg)));
+    w.push_back(fmt::format("{}: asked for PM >= {} deg, the deployed loop has {:.4g} deg", c.label, c.asked_pm_deg,
+                            r.pm_deg));
   }
   if (!std::isnan(c.asked_wgc_rad_s) && !(r.wgc_rad_s >= c.asked_wgc_rad_s)) {
-    w.push_back(fmt::format("{}: asked for wgc >= {} rad/s, the deployed loop has {} rad/s", c.label,
-                            c.asked_wgc_rad_s, format_number(r.wgc_rad_s)));
+    w.push_back(fmt::format("{}: asked for wgc >= {} rad/s, the deployed loop has {:.4g} rad/s", c.label,
+                            c.asked_wgc_rad_s, r.wgc_rad_s));
   }
   if (ev.noise_gain.max_gain > kNoiseGainWarning) {
     w.push_back(fmt::format("{}: noise gain {:.3g} pu/pu: a 1e-4 pu change of the measurement moves the command by "

@@ -19,9 +19,18 @@ void check_output_dir(const std::string& dir) {
     }
     return;
   }
-  const fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
-  if (!fs::is_directory(parent, ec) || ::access(parent.c_str(), W_OK | X_OK) != 0) {
-    throw UsageError(fmt::format("--out: cannot create '{}' (parent missing or not writable)", dir));
+  // Missing parents are created as `mkdir -p` would: the nearest one that exists must be a
+  // writable directory.
+  fs::path ancestor = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  while (!ancestor.empty() && !fs::exists(ancestor, ec) && ancestor.has_parent_path() && ancestor.parent_path() != ancestor) {
+    ancestor = ancestor.parent_path();
+  }
+  if (ancestor.empty() || !fs::exists(ancestor, ec)) ancestor = ".";
+  if (!fs::is_directory(ancestor, ec)) {
+    throw UsageError(fmt::format("--out: cannot create '{}': '{}' is not a directory", dir, ancestor.string()));
+  }
+  if (::access(ancestor.c_str(), W_OK | X_OK) != 0) {
+    throw UsageError(fmt::format("--out: cannot create '{}': '{}' is not writable", dir, ancestor.string()));
   }
 }
 

@@ -6,7 +6,8 @@
 
 namespace fopid::cli {
 
-// UsageError naming --out unless `dir` is a writable directory or can be created as one.
+// UsageError naming --out unless `dir` is a writable directory or can be created as one (with
+// its missing parents, under the nearest existing directory, which must be writable).
 void check_output_dir(const std::string& dir);
 
 // Creates `dir` and its parents; UsageError naming --out when it cannot.
