@@ -86,13 +86,15 @@ std::string pareto_csv(const std::vector<FrontRow>& front, const std::optional<F
     s += hosted::kProfileCommentPrefix + hosted::one_line(origin->profile) + "\n";
     s += fmt::format("# front: {} (approx {})\n", origin->deployed() ? "deployed" : "ideal", origin->approximation);
   }
-  s += "wgc_rad_s,pm_deg,kp,ki,kd,lambda,mu,closed_loop_stable,gm_db,wpc_rad_s,min_pm_deg,ms\n";
+  s += "wgc_rad_s,pm_deg,kp,ki,kd,lambda,mu,closed_loop_stable,gm_db,wpc_rad_s,min_pm_deg,ms,integral_action\n";
   for (const auto& row : front) {
     const auto& g = row.gains;
     const auto& r = row.report;
-    s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", r.wgc_rad_s, r.pm_deg, g.kp, g.ki, g.kd,
+    // Ki/s^lambda integrates only with ki > 0 and lambda > 0; without it a step leaves an error.
+    const bool integral = g.ki > 0.0 && g.lambda > 0.0;
+    s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.wgc_rad_s, r.pm_deg, g.kp, g.ki, g.kd,
                      g.lambda, g.mu, r.closed_loop_stable ? 1 : 0, r.gm_db, r.wpc_rad_s,
-                     r.min_pm_deg, r.ms);
+                     r.min_pm_deg, r.ms, integral ? 1 : 0);
   }
   return s;
 }

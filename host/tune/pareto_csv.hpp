@@ -1,7 +1,8 @@
 #pragma once
 // pareto.csv: one row per front member, ascending wgc_rad_s.  Columns:
-//   wgc_rad_s,pm_deg,kp,ki,kd,lambda,mu,closed_loop_stable,gm_db,wpc_rad_s,min_pm_deg,ms
-// (PID rows carry lambda = mu = 1).  Numbers in shortest round-trip form, so equal runs give
+//   wgc_rad_s,pm_deg,kp,ki,kd,lambda,mu,closed_loop_stable,gm_db,wpc_rad_s,min_pm_deg,ms,integral_action
+// (PID rows carry lambda = mu = 1; integral_action is 0 for a design with ki = 0 or lambda = 0,
+// which leaves a steady-state error after a step).  Numbers in shortest round-trip form, so equal runs give
 // byte-identical files; a margin that does not exist is written inf (no phase crossover) or nan.
 // Before the header, two comment lines say what the front is of:
 //   # profile: {"ts_s":0.001,...}        the deployment profile of the run (one_line)

@@ -89,7 +89,8 @@ nlohmann::json study_json(const TuneConfig& base, const StudyResult& r) {
               {"pop", base.nsga2.population},
               {"gen", base.nsga2.generations},
               {"seeds", r.seeds},
-              {"approx", design::to_string(base.eval.approx.method)},
+              {"approx", base.discrete ? "discrete" : design::to_string(base.eval.approx.method)},
+              {"profile", hosted::to_json(base.profile)},
               {"hypervolume_convention",
                "final feasible first front in the (wgc_rad_s, pm_deg) plane, both maximised, "
                "reference (0, 0)"},

@@ -49,7 +49,7 @@ TEST(CliTune, SameSeedByteIdenticalAcrossRunsAndThreads) {
   EXPECT_EQ(ref.rfind("# profile: {\"ts_s\":0.001,", 0), 0u) << ref.substr(0, 200);
   EXPECT_NE(ref.find("\n# front: ideal (approx exact)\n"), std::string::npos);
   EXPECT_EQ(table_of(ref).substr(0, table_of(ref).find('\n')),
-            "wgc_rad_s,pm_deg,kp,ki,kd,lambda,mu,closed_loop_stable,gm_db,wpc_rad_s,min_pm_deg,ms");
+            "wgc_rad_s,pm_deg,kp,ki,kd,lambda,mu,closed_loop_stable,gm_db,wpc_rad_s,min_pm_deg,ms,integral_action");
   EXPECT_TRUE(fs::exists(d / "t2" / "pareto.png"));
   EXPECT_TRUE(a.out.empty());
   EXPECT_TRUE(a.err.empty()) << "--quiet printed: " << a.err;

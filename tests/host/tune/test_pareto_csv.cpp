@@ -4,6 +4,8 @@
 
 #include <limits>
 
+#include "common/hosted/input_error.hpp"
+
 using namespace fopid;
 
 TEST(ParetoCsv, HeaderAndShortestRoundTripNumbers) {
@@ -18,6 +20,38 @@ TEST(ParetoCsv, HeaderAndShortestRoundTripNumbers) {
   row.report.ms = 1.2;
   const std::string csv = tune::pareto_csv({row});
   EXPECT_EQ(csv,
-            "wgc_rad_s,pm_deg,kp,ki,kd,lambda,mu,closed_loop_stable,gm_db,wpc_rad_s,min_pm_deg,ms\n"
-            "3.5,60,0.5,0.25,0.125,1,1,1,inf,nan,60,1.2\n");
+            "wgc_rad_s,pm_deg,kp,ki,kd,lambda,mu,closed_loop_stable,gm_db,wpc_rad_s,min_pm_deg,ms,integral_action\n"
+            "3.5,60,0.5,0.25,0.125,1,1,1,inf,nan,60,1.2,1\n");
+}
+
+TEST(ParetoCsv, FlagsDesignsWithoutIntegralActionAndRecordsItsOrigin) {
+  tune::FrontRow with{}, no_ki{}, no_lambda{};
+  with.gains = {0.5, 0.25, 0.125, 0.5, 1.0};
+  no_ki.gains = {0.5, 0.0, 0.125, 0.5, 1.0};
+  no_lambda.gains = {0.5, 0.25, 0.125, 0.0, 1.0};
+  hosted::DeploymentProfile p;
+  p.ts_s = 0.002;
+  const std::string csv = tune::pareto_csv({with, no_ki, no_lambda}, tune::FrontOrigin{p, "discrete"});
+  const tune::ParetoTable t = tune::parse_pareto_csv(csv, "front");
+  ASSERT_EQ(t.rows.size(), 3u);
+  const auto col = static_cast<std::size_t>(t.col("integral_action"));
+  ASSERT_LT(col, t.header.size());
+  EXPECT_EQ(t.rows[0][col], 1.0);
+  EXPECT_EQ(t.rows[1][col], 0.0);
+  EXPECT_EQ(t.rows[2][col], 0.0);
+  ASSERT_TRUE(t.origin.has_value());
+  EXPECT_EQ(t.origin->profile, p);
+  EXPECT_TRUE(t.origin->deployed());
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "# profile: " + hosted::one_line(p));
+  // A recorded profile that does not parse is an error of the front file, naming its line.
+  try {
+    (void)tune::parse_pareto_csv("# profile: {\"ts_s\": \"fast\"}\n# front: ideal (approx exact)\n" + csv.substr(csv.find("wgc")),
+                                 "f.csv");
+    ADD_FAILURE() << "accepted";
+  } catch (const hosted::InputError& e) {
+    EXPECT_EQ(e.field(), "front");
+    EXPECT_NE(std::string(e.what()).find("'f.csv' line 1: profile.ts_s must be a number"), std::string::npos) << e.what();
+  }
+  // A file without the comment lines (written by hand) has no origin.
+  EXPECT_FALSE(tune::parse_pareto_csv(csv.substr(csv.find("wgc")), "f.csv").origin.has_value());
 }
