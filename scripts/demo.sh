@@ -53,14 +53,52 @@ plot 'tune/pareto_fopid.csv' every ::1 using 1:2 with points pt 7 ps 0.6 title '
 GP
 (cd "$out" && gnuplot fronts.gp)
 
-step "pick the deployed design with the highest crossover at >= 65 deg phase margin; emit it"
+# The demo's requirements of a controller fit to flash, judged on the predicted step (fopid-tune
+# simulate) to choose a design and on the SIL run over CAN to accept it: the voltage within 1 % of
+# its set-point at the end of the 3 s run, no more than 0.1 s with the field command at its limits,
+# and at most 0.1 pu RMS of command activity under 1e-4 pu of sensor noise once settled (what the
+# deployed front's noise-gain cap of 1000 stands for). Same names as a scenario's "metrics" bounds.
+export FOPID_DEMO_CRITERIA='{"ss_error": {"abs_max": 0.01}, "saturation_time_s": {"max": 0.1}, "command_rms_pu": {"max": 0.1}}'
+
+step "pick the fastest design of the deployed front whose predicted step meets the demo's requirements; emit it"
 rm -rf "$out/ctrl"
 emit() {  # FRONT PICK NAME [FLAGS...]: under the default deployment profile unless FLAGS change it
   "$bin/fopid-tune" emit --controller fopid --from "$1" --pick "$2" --name "$3" --out "$out/ctrl" "${@:4}"
 }
-emit "$out/tune-deployed/pareto.csv" pm=65 avr_design --strict
-# The Q31 build realises the same front under another profile: its rows are scored again as deployed.
-emit "$out/tune-deployed/pareto.csv" pm=65 avr_design_q31 --realization q31 --rescore --strict
+pick=$(python3 - "$out/tune-deployed/pareto.csv" "$bin/fopid-tune" "$out/predicted.csv" <<'PY'
+import csv, json, os, subprocess, sys
+front, tune, trace = sys.argv[1:4]
+crit = json.loads(os.environ["FOPID_DEMO_CRITERIA"])
+lines = [l for l in open(front) if not l.startswith("#")]
+table = list(csv.reader(lines))
+head, rows = table[0], table[1:]
+col = {k: i for i, k in enumerate(head)}
+# The demo scenario's conditions: unit step at 0.1 s, 5 pu/s set-point ramp, 3 s, field limits
+# +-5 pu, sensor noise 1e-4 pu with seed 1.
+for i in sorted(range(len(rows)), key=lambda i: -float(rows[i][col["wgc_rad_s"]])):
+    gains = ",".join(rows[i][col[k]] for k in ("kp", "ki", "kd", "lambda", "mu"))
+    out = subprocess.run([tune, "simulate", "--controller", "fopid", "--gains", gains, "--duration", "3",
+                          "--step", "0.1:1", "--setpoint-rate", "5", "--sensor-noise", "1e-4", "--noise-seed", "1",
+                          "--field-limits=-5,5", "--format", "json", "--out", trace],
+                         capture_output=True, text=True, check=True).stdout
+    j = json.loads(out)
+    got = {"ss_error": (j["step"] or {}).get("ss_error_pu"), "saturation_time_s": j["command"]["at_limits_s"],
+           "command_rms_pu": j["command"]["rms_about_mean_pu"]}
+    ok = all(got[k] is not None and abs(got[k]) <= b.get("abs_max", float("inf")) and got[k] <= b.get("max", float("inf"))
+             for k, b in crit.items())
+    if ok:
+        print(f"row={i + 1}")
+        print(f"row {i + 1} (wgc {float(rows[i][col['wgc_rad_s']]):.4g} rad/s, PM {float(rows[i][col['pm_deg']]):.4g} deg): "
+              f"predicted " + ", ".join(f"{k} {v:.3g}" for k, v in got.items()), file=sys.stderr)
+        break
+else:
+    print("pm=65")
+    print("no design of the deployed front meets the requirements in its predicted step; taking pm=65", file=sys.stderr)
+PY
+)
+emit "$out/tune-deployed/pareto.csv" "$pick" avr_design --strict
+# The Q31 build realises the same row under another profile: its rows are scored again as deployed.
+emit "$out/tune-deployed/pareto.csv" "$pick" avr_design_q31 --realization q31 --rescore --strict
 # For contrast: the ideal front's pick at 75 deg, deployed the same way; emit says what is wrong with it.
 emit "$out/tune/pareto_fopid.csv" pm=75 avr_ideal 2>&1
 echo "header: $out/ctrl/avr_design.h   (and avr_design.json, avr_design_q31.h, avr_ideal.h)"
@@ -83,7 +121,7 @@ rm -rf "$scen" "$out/sil"
 mkdir -p "$scen"
 cp hil/scenarios/plant_paper.json "$scen/"
 python3 - hil/scenarios/b1_step.json "$scen" <<'PY'
-import json, sys, pathlib
+import json, os, sys, pathlib
 base = json.loads(pathlib.Path(sys.argv[1]).read_text())
 for name, coeffs, what in (("demo_step", "avr_design.json", "the deployed-front pick"),
                            ("ideal_step", "avr_ideal.json", "the ideal-front pick")):
@@ -97,10 +135,15 @@ for name, coeffs, what in (("demo_step", "avr_design.json", "the deployed-front 
     args[args.index("--setpoint-rate") + 1] = "5"
     s["controller"] = dict(base["controller"], coeffs=coeffs, args=args)
     s["noise"] = {"std_pu": 1e-4, "seed": 1}
+    # The demo's requirements (FOPID_DEMO_CRITERIA above), beside the safety checks.
+    s["assert"] = dict(base["assert"], metrics=json.loads(os.environ["FOPID_DEMO_CRITERIA"]))
     (pathlib.Path(sys.argv[2]) / f"{name}.json").write_text(json.dumps(s, indent=2) + "\n")
 PY
+# Exit 1 means a scenario failed its verdicts (shown below); anything else is a failed run.
+rc=0
 "$bin/fopid-hil-run" --out "$out/sil" --coeffs-dir "$out/ctrl" "$scen/demo_step.json" "$scen/ideal_step.json" \
-  >>"$log" 2>&1 || { tail -40 "$log"; exit 1; }
+  >>"$log" 2>&1 || rc=$?
+if [ "$rc" -ne 0 ] && [ "$rc" -ne 1 ]; then tail -40 "$log"; exit 1; fi
 
 sed -n 's/^backend=/vcan sandbox backend: /p' "$out/sil/sandbox/timing.env" | tail -n 1
 step "summary"
@@ -126,7 +169,10 @@ for name, scen, label in (("avr_design", "demo_step", "deployed-front pick"), ("
     st = m["step"]
     print("  SIL over vcan (fopid-ctrl lockstep, plant process, 1 ms, sensor noise 1e-4 pu):")
     print("    " + "  ".join(f"{k}={st[k]:.4g}" for k in ("overshoot_pct", "rise_time_s", "settling_time_s", "iae", "ss_error_pu") if isinstance(st.get(k), (int, float))))
-    print(f"    field command range [{m['field_cmd_pu']['min']:.3f}, {m['field_cmd_pu']['max']:.3f}] pu, frames lost {m['frames']['lost_total']}, passed {m['passed']}")
+    print(f"    field command range [{m['field_cmd_pu']['min']:.3f}, {m['field_cmd_pu']['max']:.3f}] pu, "
+          f"RMS {m['command']['rms_about_mean_pu']:.3g} pu, at its limits {m['command']['at_limits_s']:.3g} s, "
+          f"frames lost {m['frames']['lost_total']}")
+    print(f"    verdict: {'PASSED' if m['passed'] else 'FAILED'}")
     for a in m["assertions"]:
         print(f"    {'ok ' if a['passed'] else 'FAIL'} {a['name']} {a['detail']}")
 PY

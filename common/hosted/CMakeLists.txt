@@ -1,7 +1,7 @@
 # The hosted floor: C++ with heap and exceptions, for the host and Linux only. What host/, hil/ and
 # firmware/board/linux share on a host: file formats (coefficients, plant), the atomic writer, the
 # SocketCAN endpoint, step metrics and the exact discretisation of the plant.
-add_library(fopid_hosted STATIC atomic_file.cpp coeff_file.cpp command_line.cpp coeff_file_writer.cpp input_file.cpp number_text.cpp plant_json.cpp deployment_profile.cpp measurement_noise.cpp
+add_library(fopid_hosted STATIC atomic_file.cpp coeff_file.cpp command_line.cpp coeff_file_writer.cpp input_file.cpp number_text.cpp plant_json.cpp deployment_profile.cpp measurement_noise.cpp command_activity.cpp
             ready_file.cpp socketcan.cpp step_metrics.cpp zoh.cpp)
 target_include_directories(fopid_hosted PUBLIC "${FOPID_SOURCE_ROOT}")
 target_compile_features(fopid_hosted PUBLIC cxx_std_17)

@@ -11,7 +11,8 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::array<const char*, 6> kMetrics{"overshoot_pct", "rise_time_s", "settling_time_s", "iae", "itse", "ss_error"};
+constexpr std::array<const char*, 8> kMetrics{"overshoot_pct", "rise_time_s", "settling_time_s", "iae",
+                                              "itse",          "ss_error",    "command_rms_pu",  "saturation_time_s"};
 constexpr std::array<const char*, 7> kCounters{"bad_frames", "stale_frames", "missed_frames", "overruns",
                                                "error_frames", "timeouts", "rx_dropped"};
 
@@ -92,7 +93,8 @@ struct Parser {
     for (const auto& [name, bounds] : j.items()) {
       const std::string w = where + "." + name;
       if (!one_of(name, kMetrics)) {
-        return fail(w, "unknown metric (overshoot_pct, rise_time_s, settling_time_s, iae, itse, ss_error)");
+        return fail(w, "unknown metric (overshoot_pct, rise_time_s, settling_time_s, iae, itse, ss_error, "
+                       "command_rms_pu, saturation_time_s)");
       }
       if (!keys(bounds, w, {"min", "max", "abs_max"})) return false;
       MetricBound m;

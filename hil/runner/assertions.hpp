@@ -6,7 +6,10 @@
 // "assert": {
 //   "field_cmd_within_pu": [min, max],                       default: the plant's field limits
 //   "metrics": {"overshoot_pct" | "rise_time_s" | "settling_time_s" | "iae" | "itse" | "ss_error":
-//               {"min": x, "max": x, "abs_max": x}},          of the first set-point step
+//               {"min": x, "max": x, "abs_max": x}},          of the first set-point step,
+//              {"command_rms_pu" | "saturation_time_s": {...}} of the field command over the run
+//               (common/hosted/command_activity.hpp: RMS about the mean over the last 20 %, time
+//               at the plant's field limits)
 //   "enter": [{"state": "FAULT", "between_s": [t0, t1], "flags": ["e2e", ...]}],
 //   "state_at": [{"t_s": t, "state": "RUN"}],
 //   "never": ["FAULT", ...],

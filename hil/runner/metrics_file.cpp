@@ -69,6 +69,7 @@ nlohmann::json metrics_json(const Scenario& s, const PlantRunResult& r, const Sc
                       {"timeouts", c.timeouts},
                       {"rx_dropped", c.rx_dropped}};
   j["field_cmd_pu"] = {{"min", c.cmd_min_pu}, {"max", c.cmd_max_pu}};
+  j["command"] = {{"rms_about_mean_pu", m.command.rms_about_mean_pu}, {"at_limits_s", m.command.at_limits_s}};
   if (s.realtime) {
     j["realtime"] = {{"plant_wakeup_late_p50_us", r.jitter.p50_us}, {"plant_wakeup_late_p99_us", r.jitter.p99_us},
                      {"plant_wakeup_late_max_us", r.jitter.max_us}, {"missed_deadlines", r.jitter.missed_deadlines},
@@ -151,6 +152,9 @@ bool read_metrics_file(const std::string& path, MetricsRecord& out, std::string&
     const auto& cmd = object(j, "field_cmd_pu");
     m.field_cmd_min_pu = metric(cmd, "min", "field_cmd_pu");
     m.field_cmd_max_pu = metric(cmd, "max", "field_cmd_pu");
+    const auto& activity = object(j, "command");
+    m.command_rms_pu = metric(activity, "rms_about_mean_pu", "command");
+    m.saturation_time_s = metric(activity, "at_limits_s", "command");
     out = std::move(m);
     return true;
   } catch (const hosted::InputError& e) {

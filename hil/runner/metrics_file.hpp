@@ -25,6 +25,8 @@ struct MetricsRecord {
   std::uint64_t lost_frames = 0;
   double field_cmd_min_pu = 0.0;
   double field_cmd_max_pu = 0.0;
+  double command_rms_pu = 0.0;     // command.rms_about_mean_pu
+  double saturation_time_s = 0.0;  // command.at_limits_s
 };
 
 // False with "PATH: why" when the file is missing, unreadable or not what metrics_json writes.

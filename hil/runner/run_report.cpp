@@ -39,6 +39,12 @@ int fault_flag_from_name(const std::string& name) {
 
 ScenarioMetrics compute_metrics(const Scenario& s, const PlantRunResult& r) {
   ScenarioMetrics m;
+  {
+    std::vector<double> u;
+    u.reserve(r.trace.size());
+    for (const auto& row : r.trace) u.push_back(row.field_cmd_pu);
+    m.command = hosted::command_activity(u, s.ts_s, s.field_limits.min_pu, s.field_limits.max_pu);
+  }
   const double t_step = s.setpoint.first_change_s();
   if (t_step < 0.0 || r.trace.empty()) return m;
   // The window ends at the next set-point change or at the end of the run.
@@ -136,11 +142,14 @@ std::vector<AssertionResult> evaluate_assertions(const Scenario& s, const PlantR
   }
   for (const auto& b : a.metrics) {
     const std::string name = "metrics." + b.metric;
-    if (!m.has_step) {
+    const bool of_command = b.metric == "command_rms_pu" || b.metric == "saturation_time_s";
+    if (!m.has_step && !of_command) {
       out.push_back({name, false, "the set-point never changes: no step metrics"});
       continue;
     }
-    const double v = b.metric == "overshoot_pct"     ? m.step.overshoot_pct
+    const double v = b.metric == "command_rms_pu"    ? m.command.rms_about_mean_pu
+                     : b.metric == "saturation_time_s" ? m.command.at_limits_s
+                     : b.metric == "overshoot_pct"     ? m.step.overshoot_pct
                      : b.metric == "rise_time_s"     ? m.step.rise_time_s
                      : b.metric == "settling_time_s" ? m.step.settling_time_s
                      : b.metric == "iae"             ? m.step.iae

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "common/hosted/command_activity.hpp"
 #include "common/hosted/step_metrics.hpp"
 #include "hil/runner/plant_loop.hpp"
 #include "hil/runner/scenario.hpp"
@@ -21,6 +22,9 @@ struct AssertionResult {
 struct ScenarioMetrics {
   bool has_step = false;
   hosted::StepMetrics step;
+  // The field command over the whole run (common/hosted/command_activity.hpp), against the
+  // plant's field limits.
+  hosted::CommandActivity command{};
 };
 
 ScenarioMetrics compute_metrics(const Scenario& s, const PlantRunResult& r);

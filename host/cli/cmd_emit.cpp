@@ -197,8 +197,8 @@ Sources candidates(const EmitArgs& a, const hosted::DeploymentProfile& profile, 
     }
   }
   for (const auto& pick : a.picks) {
-    const std::size_t picked = pick_row(f, pick);
-    const std::size_t row = file_rows[picked];
+    // row=K names the file's row whatever the scores; the other picks choose on the (re)scored table.
+    const std::size_t row = pick.rfind("row=", 0) == 0 ? pick_row(file, pick) : file_rows[pick_row(f, pick)];
     std::vector<double> v;
     for (const auto& n : names) {
       const int c = f.col(n);

@@ -6,9 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "common/hosted/command_activity.hpp"
 #include "common/hosted/step_metrics.hpp"
 #include "host/cli/profile_options.hpp"
 #include "common/hosted/atomic_file.hpp"
@@ -37,6 +40,7 @@ struct SimulateArgs {
   bool no_dbc = false;
   double sensor_noise_pu = 0.0;
   std::uint64_t noise_seed = 1;
+  std::string format = "text";
   std::string out;
 };
 
@@ -54,19 +58,24 @@ std::vector<realize::SetpointStep> parse_steps(const std::vector<std::string>& i
   return out;
 }
 
-double saturated_time_s(const std::vector<realize::DeployedSample>& trace, const realize::DiscreteOptions& d) {
-  double t = 0.0;
-  for (const auto& r : trace) {
-    if (r.field_cmd_pu <= d.limits.out_min || r.field_cmd_pu >= d.limits.out_max) t += d.ts_s;
-  }
-  return t;
+hosted::CommandActivity activity(const std::vector<realize::DeployedSample>& trace, const realize::DiscreteOptions& d) {
+  std::vector<double> u;
+  u.reserve(trace.size());
+  for (const auto& r : trace) u.push_back(r.field_cmd_pu);
+  return hosted::command_activity(u, d.ts_s, d.limits.out_min, d.limits.out_max);
 }
 
 // The first step's response (until the next step or the end), the command's noise-driven
-// activity and the time at the limits, in words a user reads next to the trace.
-std::string summary_text(const std::vector<realize::DeployedSample>& trace, const realize::DeployedSimOptions& so,
-                         const realize::DiscreteOptions& d) {
-  std::string s;
+// activity and the time at the limits: what a SIL run of the same design is judged on, with the
+// same conventions (common/hosted/step_metrics, command_activity).
+struct Summary {
+  std::optional<hosted::StepMetrics> step;
+  hosted::CommandActivity command;
+};
+
+Summary summarise(const std::vector<realize::DeployedSample>& trace, const realize::DeployedSimOptions& so,
+                  const realize::DiscreteOptions& d) {
+  Summary out;
   std::vector<double> t, ref, y;
   for (const auto& r : trace) {
     t.push_back(r.t_s);
@@ -77,24 +86,51 @@ std::string summary_text(const std::vector<realize::DeployedSample>& trace, cons
     hosted::StepWindow w;
     w.step_time_s = so.steps.front().at_s;
     if (so.steps.size() > 1) w.end_s = so.steps[1].at_s;
-    const hosted::StepMetrics m = hosted::step_metrics(t, ref, y, w);
+    out.step = hosted::step_metrics(t, ref, y, w);
+  }
+  out.command = activity(trace, d);
+  return out;
+}
+
+std::string summary_text(const Summary& sum, const realize::DeployedSimOptions& so) {
+  std::string s;
+  if (sum.step) {
+    const hosted::StepMetrics& m = *sum.step;
     s += fmt::format("step at {} s to {} pu: overshoot {:.3g} %  rise time (10-90 %) {:.4g} s  settling (2 %) {:.4g} s  "
                      "steady-state error {:.3g} pu (over {:.4g} s)\n",
-                     w.step_time_s, so.steps.front().to_pu, m.overshoot_pct, m.rise_time_s, m.settling_time_s,
+                     m.step_time_s, so.steps.front().to_pu, m.overshoot_pct, m.rise_time_s, m.settling_time_s,
                      m.steady_state_error, m.horizon_s);
   }
-  // Over the last 20 % of the run: the activity the sensor noise and quantisation cause once the
-  // response has settled.
-  const std::size_t from = trace.size() - trace.size() / 5;
-  double mean = 0.0, sq = 0.0;
-  for (std::size_t k = from; k < trace.size(); ++k) mean += trace[k].field_cmd_pu;
-  const double n = static_cast<double>(trace.size() - from);
-  mean /= n;
-  for (std::size_t k = from; k < trace.size(); ++k) sq += (trace[k].field_cmd_pu - mean) * (trace[k].field_cmd_pu - mean);
+  const hosted::CommandActivity& act = sum.command;
   s += fmt::format("field command: RMS about its mean over the last 20 % of the run {:.4g} pu (sensor noise {} pu std); "
                    "at its limits for {:.4g} s of {:.4g} s\n",
-                   std::sqrt(sq / n), so.noise_std_pu, saturated_time_s(trace, d), so.duration_s);
+                   act.rms_about_mean_pu, so.noise_std_pu, act.at_limits_s, so.duration_s);
   return s;
+}
+
+// NaN (a figure the run does not determine) is null.
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+std::string summary_json(const Summary& sum, const realize::DeployedSimOptions& so, const hosted::DeploymentProfile& p) {
+  nlohmann::json j;
+  j["profile"] = hosted::to_json(p);
+  j["duration_s"] = so.duration_s;
+  j["sensor_noise"] = {{"std_pu", so.noise_std_pu}, {"seed", so.noise_seed}};
+  if (sum.step) {
+    const auto& m = *sum.step;
+    j["step"] = {{"step_time_s", m.step_time_s},
+                 {"overshoot_pct", number_or_null(m.overshoot_pct)},
+                 {"rise_time_s", number_or_null(m.rise_time_s)},
+                 {"settling_time_s", number_or_null(m.settling_time_s)},
+                 {"ss_error_pu", number_or_null(m.steady_state_error)},
+                 {"iae", number_or_null(m.iae)},
+                 {"horizon_s", m.horizon_s}};
+  } else {
+    j["step"] = nullptr;
+  }
+  j["command"] = {{"rms_about_mean_pu", number_or_null(sum.command.rms_about_mean_pu)},
+                  {"at_limits_s", number_or_null(sum.command.at_limits_s)}};
+  return j.dump(2) + "\n";
 }
 
 void run(const SimulateArgs& a) {
@@ -138,10 +174,11 @@ void run(const SimulateArgs& a) {
     csv += fmt::format("{:.6f},{},{},{},{},{},{}\n", r.t_s, r.target_pu, r.setpoint_pu, r.terminal_voltage_pu,
                        r.measured_pu, r.field_cmd_pu, r.applied_field_pu);
   }
-  const std::string summary = summary_text(trace, so, d);
+  const Summary sum = summarise(trace, so, d);
+  const std::string summary = a.format == "json" ? summary_json(sum, so, profile) : summary_text(sum, so);
   hosted::write_file_atomically(a.out, csv);
   std::fwrite(summary.data(), 1, summary.size(), stdout);
-  if (const double sat = saturated_time_s(trace, d); sat > 0.0) {
+  if (const double sat = sum.command.at_limits_s; sat > 0.0) {
     std::fprintf(stderr, "warning: the field command sits at its limits [%g, %g] pu for %g s of %g s; the margins "
                          "do not describe a saturated loop\n",
                  d.limits.out_min, d.limits.out_max, sat, so.duration_s);
@@ -169,6 +206,9 @@ void register_simulate(CLI::App* cmd) {
                   "Gaussian sensor noise on the measurement, standard deviation in pu (the SIL plant's generator)")
       ->capture_default_str();
   cmd->add_option("--noise-seed", args->noise_seed, "seed of the sensor noise")->capture_default_str();
+  cmd->add_option("--format", args->format, "the summary on stdout: text, or json (the figures a SIL run is judged on)")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
   cmd->add_option("--out", args->out, "trace CSV to write (atomically)")->required();
   cmd->footer(
       "Output: the trace CSV (after two '#' lines: the profile and the noise) with columns t_s, target_pu (the steps), "

@@ -45,6 +45,7 @@ nlohmann::json sample() {
   m.step.iae = 0.0625;
   m.step.steady_state_error = -0.001;
   m.step.peak_value = 1.125;
+  m.command = {0.375, 0.5};
   return fopid::hil::metrics_json(s, r, m, {{"run_completed", true, ""}, {"never.FAULT", false, "FAULT at 2 s"}});
 }
 
@@ -64,6 +65,8 @@ TEST(MetricsFile, ReadsBackWhatWasWritten) {
   EXPECT_EQ(m.lost_frames, 6u);  // dropped + replies missing + kernel drops
   EXPECT_EQ(m.field_cmd_min_pu, -0.25);
   EXPECT_EQ(m.field_cmd_max_pu, 4.5);
+  EXPECT_EQ(m.command_rms_pu, 0.375);
+  EXPECT_EQ(m.saturation_time_s, 0.5);
   ASSERT_EQ(m.assertions.size(), 2u);
   EXPECT_EQ(m.assertions[1].name, "never.FAULT");
   EXPECT_FALSE(m.assertions[1].passed);
@@ -104,6 +107,9 @@ TEST(MetricsFile, DamagedFieldsAreNamed) {
   j = sample();
   j["field_cmd_pu"] = 3;
   expect_refused(j, "field_cmd_pu");
+  j = sample();
+  j["command"]["at_limits_s"] = "long";
+  expect_refused(j, "command.at_limits_s");
   expect_refused(nlohmann::json::array(), "not a JSON object");
 }
 

@@ -2,6 +2,9 @@
 // protocol; results are checked against closed forms of the loop, not against earlier runs.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <utility>
+
 #include <cmath>
 #include <deque>
 
@@ -163,6 +166,34 @@ TEST(PlantLoop, MetricsAndAssertions) {
   bool any_failed = false;
   for (const auto& a : v2) any_failed = any_failed || !a.passed;
   EXPECT_TRUE(any_failed);
+}
+
+// The command criteria: a gentle peer stays off the field limits, a hard one sits on them, and a
+// bound on the time at the limits tells the two apart.
+TEST(PlantLoop, CommandCriteriaJudgeTheFieldCommand) {
+  auto s = step_scenario();
+  s.duration_s = 2.0;
+  s.field_limits = {-5.0, 5.0};
+  std::string error;
+  ASSERT_TRUE(fopid::hil::parse_assertions(
+      nlohmann::json::parse(R"({"metrics": {"saturation_time_s": {"max": 0}, "command_rms_pu": {"max": 0.01}}})"),
+      s.assertions, error))
+      << error;
+  const auto verdicts = [&s](double gain) {
+    ProportionalPeer peer(gain);
+    const auto r = fopid::hil::run_plant_loop(s, peer, fast_options());
+    const auto m = fopid::hil::compute_metrics(s, r);
+    std::map<std::string, bool> out;
+    for (const auto& a : fopid::hil::evaluate_assertions(s, r, m)) out[a.name] = a.passed;
+    return std::pair{out, m.command};
+  };
+  const auto [gentle, gentle_cmd] = verdicts(0.05);
+  EXPECT_TRUE(gentle.at("metrics.saturation_time_s"));
+  EXPECT_TRUE(gentle.at("metrics.command_rms_pu"));
+  EXPECT_EQ(gentle_cmd.at_limits_s, 0.0);
+  const auto [hard, hard_cmd] = verdicts(8.0);  // 8 pu at the step: beyond the +5 pu limit
+  EXPECT_FALSE(hard.at("metrics.saturation_time_s"));
+  EXPECT_GT(hard_cmd.at_limits_s, 0.0);
 }
 
 }  // namespace

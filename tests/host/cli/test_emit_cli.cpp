@@ -295,4 +295,10 @@ TEST(CliEmit, AFrontOfAnotherProfileIsRefusedUnlessRescored) {
   EXPECT_DOUBLE_EQ(j["designs"][0]["design"]["gains"]["kp"].get<double>(), 0.963224);
   EXPECT_GE(j["designs"][0]["margins"]["sampled"]["pm_deg"].get<double>(), 60.0);
   EXPECT_EQ(r.err.find("asked for PM"), std::string::npos) << r.err;
+  // row=K names the file's row, rescored or not.
+  const CliRun second = run("emit --controller fopid --from " + front.string() + " --pick row=2 --rescore --name r2 --out " +
+                            out.string());
+  ASSERT_EQ(second.code, 0) << second.err;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(slurp(out / "r2.json"))["designs"][0]["design"]["gains"]["kp"].get<double>(),
+                   1.037678);
 }

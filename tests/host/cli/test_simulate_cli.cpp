@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_run.hpp"
 
 using namespace fopid::test;
@@ -85,6 +87,28 @@ TEST(CliSimulate, SensorNoiseMovesTheMeasurementAndTheSeedRepeatsIt) {
   const double rms = std::sqrt(sq / static_cast<double>(ta.rows.size()));
   EXPECT_GT(rms, 0.5e-3);
   EXPECT_LT(rms, 2e-3);
+}
+
+// The JSON summary holds what a SIL run of the design is judged on, computed on the trace written
+// beside it: checked here against the trace itself (the last 10 % of the step window for the
+// final value, the command's samples at +-5 pu for the time at the limits).
+TEST(CliSimulate, JsonSummaryAgreesWithItsTrace) {
+  const fs::path out = scratch() / "json.csv";
+  const auto r = run("simulate --controller pid --gains 8,2,0.4 --duration 1 --format json --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const Trace t = read_trace(out);
+  double at_limits = 0.0, final_sum = 0.0;
+  int final_n = 0;
+  for (const auto& row : t.rows) {
+    if (row[5] <= -5.0 || row[5] >= 5.0) at_limits += 1e-3;
+    if (row[0] >= 0.1 + 0.9 * 0.899) final_sum += row[3], ++final_n;
+  }
+  EXPECT_NEAR(j["command"]["at_limits_s"].get<double>(), at_limits, 1e-9);
+  ASSERT_GT(final_n, 0);
+  EXPECT_NEAR(j["step"]["ss_error_pu"].get<double>(), 1.0 - final_sum / final_n, 2e-3);
+  EXPECT_EQ(j["profile"]["ts_s"], 0.001);
+  EXPECT_EQ(j["sensor_noise"]["std_pu"], 0.0);
 }
 
 TEST(CliSimulate, WarnsWhenTheCommandSaturates) {
