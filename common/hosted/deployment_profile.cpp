@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "common/hosted/input_error.hpp"
@@ -46,82 +47,109 @@ void increasing_pair(const json& v, const std::string& field, double& lo, double
   if (!(lo < hi)) fail(field, "must be increasing (LOW < HIGH)");
 }
 
+// The file's fields by kind; kOrder is the order the file lists them in.
+using P = DeploymentProfile;
+struct Real {
+  const char* key;
+  double P::*value;
+};
+struct Whole {
+  const char* key;
+  int P::*value;
+};
+struct Choice {
+  const char* key;
+  std::string P::*value;
+  std::vector<std::string> allowed;
+};
+struct Range {
+  const char* key;
+  double P::*low;
+  double P::*high;
+};
+constexpr Real kReals[] = {{"ts_s", &P::ts_s},
+                           {"prewarp_rad_s", &P::prewarp_rad_s},
+                           {"rolloff_rad_s", &P::rolloff_rad_s},
+                           {"error_full_scale_pu", &P::error_full_scale_pu},
+                           {"command_full_scale_pu", &P::command_full_scale_pu}};
+constexpr Whole kWholes[] = {{"order", &P::order}, {"delay_samples", &P::delay_samples}};
+const Choice kChoices[] = {{"realization", &P::realization, {"float32", "q31", "float64"}},
+                           {"method", &P::method, {"tustin", "matched"}},
+                           {"derivative", &P::derivative, {"error", "measurement"}}};
+constexpr Range kRanges[] = {{"band_rad_s", &P::band_wb_rad_s, &P::band_wh_rad_s},
+                             {"limits_pu", &P::limit_min_pu, &P::limit_max_pu}};
+constexpr const char* kOrder[] = {"ts_s",          "realization",   "method",    "prewarp_rad_s",
+                                  "order",         "band_rad_s",    "rolloff_rad_s", "delay_samples",
+                                  "limits_pu",     "error_full_scale_pu", "command_full_scale_pu", "derivative"};
+
+// Reads `v` into the field named `key`; false when no field has that name.
+bool read_field(const std::string& key, const json& v, const std::string& f, P& p) {
+  for (const auto& r : kReals) {
+    if (key == r.key) return p.*r.value = finite_number(v, f), true;
+  }
+  for (const auto& w : kWholes) {
+    if (key == w.key) return p.*w.value = whole_number(v, f), true;
+  }
+  for (const auto& c : kChoices) {
+    if (key == c.key) return p.*c.value = one_of(v, f, c.allowed), true;
+  }
+  for (const auto& r : kRanges) {
+    if (key == r.key) return increasing_pair(v, f, p.*r.low, p.*r.high), true;
+  }
+  return false;
+}
+
+json field_value(const std::string& key, const P& p) {
+  for (const auto& r : kReals) {
+    if (key == r.key) return p.*r.value;
+  }
+  for (const auto& w : kWholes) {
+    if (key == w.key) return p.*w.value;
+  }
+  for (const auto& c : kChoices) {
+    if (key == c.key) return p.*c.value;
+  }
+  for (const auto& r : kRanges) {
+    if (key == r.key) return json::array({p.*r.low, p.*r.high});
+  }
+  return nullptr;
+}
+
+nlohmann::ordered_json ordered(const DeploymentProfile& p) {
+  nlohmann::ordered_json j;
+  for (const char* k : kOrder) j[k] = field_value(k, p);
+  return j;
+}
+
 }  // namespace
 
 bool DeploymentProfile::operator==(const DeploymentProfile& o) const { return to_json(*this) == to_json(o); }
 
 const std::vector<std::string>& profile_keys() {
-  static const std::vector<std::string> keys{"ts_s",          "realization",   "method",
-                                             "prewarp_rad_s", "order",         "band_rad_s",
-                                             "rolloff_rad_s", "delay_samples", "limits_pu",
-                                             "error_full_scale_pu", "command_full_scale_pu", "derivative"};
+  static const std::vector<std::string> keys = [] {
+    return std::vector<std::string>(std::begin(kOrder), std::end(kOrder));
+  }();
   return keys;
 }
 
 json to_json(const DeploymentProfile& p) {
   json j = json::object();
-  j["ts_s"] = p.ts_s;
-  j["realization"] = p.realization;
-  j["method"] = p.method;
-  j["prewarp_rad_s"] = p.prewarp_rad_s;
-  j["order"] = p.order;
-  j["band_rad_s"] = {p.band_wb_rad_s, p.band_wh_rad_s};
-  j["rolloff_rad_s"] = p.rolloff_rad_s;
-  j["delay_samples"] = p.delay_samples;
-  j["limits_pu"] = {p.limit_min_pu, p.limit_max_pu};
-  j["error_full_scale_pu"] = p.error_full_scale_pu;
-  j["command_full_scale_pu"] = p.command_full_scale_pu;
-  j["derivative"] = p.derivative;
+  for (const char* k : kOrder) j[k] = field_value(k, p);
   return j;
 }
 
-std::string one_line(const DeploymentProfile& p) {
-  nlohmann::ordered_json j;
-  const json u = to_json(p);
-  for (const auto& k : profile_keys()) j[k] = u.at(k);
-  return j.dump();
-}
+std::string one_line(const DeploymentProfile& p) { return ordered(p).dump(); }
 
-std::string profile_file_text(const DeploymentProfile& p) {
-  nlohmann::ordered_json j;
-  const json u = to_json(p);
-  for (const auto& k : profile_keys()) j[k] = u.at(k);
-  return j.dump(2) + "\n";
-}
+std::string profile_file_text(const DeploymentProfile& p) { return ordered(p).dump(2) + "\n"; }
 
 DeploymentProfile profile_from_json(const json& j, const std::string& where) {
   if (!j.is_object()) fail(where, "must be a JSON object");
   DeploymentProfile p;
   for (const auto& [key, v] : j.items()) {
-    const std::string f = where + "." + key;
-    if (key == "ts_s") {
-      p.ts_s = finite_number(v, f);
-    } else if (key == "realization") {
-      p.realization = one_of(v, f, {"float32", "q31", "float64"});
-    } else if (key == "method") {
-      p.method = one_of(v, f, {"tustin", "matched"});
-    } else if (key == "prewarp_rad_s") {
-      p.prewarp_rad_s = finite_number(v, f);
-    } else if (key == "order") {
-      p.order = whole_number(v, f);
-    } else if (key == "band_rad_s") {
-      increasing_pair(v, f, p.band_wb_rad_s, p.band_wh_rad_s);
-    } else if (key == "rolloff_rad_s") {
-      p.rolloff_rad_s = finite_number(v, f);
-    } else if (key == "delay_samples") {
-      p.delay_samples = whole_number(v, f);
-    } else if (key == "limits_pu") {
-      increasing_pair(v, f, p.limit_min_pu, p.limit_max_pu);
-    } else if (key == "error_full_scale_pu") {
-      p.error_full_scale_pu = finite_number(v, f);
-    } else if (key == "command_full_scale_pu") {
-      p.command_full_scale_pu = finite_number(v, f);
-    } else if (key == "derivative") {
-      p.derivative = one_of(v, f, {"error", "measurement"});
-    } else {
+    if (!read_field(key, v, where + "." + key, p)) {
       std::string list;
-      for (const auto& k : profile_keys()) list += (list.empty() ? "" : ", ") + k;
-      fail(f, "is not a profile key (expected " + list + ")");
+      for (const char* k : kOrder) list += (list.empty() ? "" : ", ") + std::string(k);
+      fail(where + "." + key, "is not a profile key (expected " + list + ")");
     }
   }
   return p;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -37,12 +38,16 @@ Trace read_trace(const fs::path& path) {
   return t;
 }
 
+// B2 simulated with `args` into NAME; the run's stdout and the trace.
+std::pair<CliRun, Trace> simulate_b2(const std::string& name, const std::string& args) {
+  const fs::path out = scratch() / name;
+  CliRun r = run("simulate --controller pid --gains 0.077937,0.026848,0.40557 " + args + " --out " + out.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  return {r, r.code == 0 ? read_trace(out) : Trace{}};
+}
+
 TEST(CliSimulate, WritesOneRowPerPeriodAndItsProfile) {
-  const fs::path out = scratch() / "b2.csv";
-  const auto r = run("simulate --controller pid --gains 0.077937,0.026848,0.40557 --duration 2 --step 0.1:1 "
-                     "--step 1.5:1.05 --out " + out.string());
-  ASSERT_EQ(r.code, 0) << r.err;
-  const Trace t = read_trace(out);
+  const auto [r, t] = simulate_b2("b2.csv", "--duration 2 --step 0.1:1 --step 1.5:1.05");
   ASSERT_EQ(t.comments.size(), 2u);
   EXPECT_EQ(t.comments[0].rfind("# profile: {\"ts_s\":0.001,\"realization\":\"float32\"", 0), 0u) << t.comments[0];
   EXPECT_EQ(t.header, "t_s,target_pu,setpoint_pu,terminal_voltage_pu,measured_pu,field_cmd_pu,applied_field_pu");
@@ -60,11 +65,7 @@ TEST(CliSimulate, WritesOneRowPerPeriodAndItsProfile) {
 }
 
 TEST(CliSimulate, TheSetpointColumnIsTheRateLimitedRamp) {
-  const fs::path out = scratch() / "ramp.csv";
-  const auto r = run("simulate --controller pid --gains 0.077937,0.026848,0.40557 --duration 1 --step 0.1:1 "
-                     "--setpoint-rate 2 --out " + out.string());
-  ASSERT_EQ(r.code, 0) << r.err;
-  const Trace t = read_trace(out);
+  const auto [r, t] = simulate_b2("ramp.csv", "--duration 1 --step 0.1:1 --setpoint-rate 2");
   ASSERT_EQ(t.rows.size(), 1000u);
   // 2 pu/s from 0 at t = 0.1 s: 0.5 pu 0.25 s later, 1 pu from t = 0.6 s on; the target is the step.
   EXPECT_NEAR(t.rows[350][2], 0.502, 1e-5);  // 251 float32 steps of 0.002 pu
