@@ -32,8 +32,9 @@ bool publish(const std::string& tmp, const std::string& target, std::string& err
 bool plot_trace(const std::string& dir, const std::string& title, std::string& error) {
   const std::string csv = dir + "/trace.csv";
   const std::string png = dir + "/step.png";
+  // noenhanced: titles and labels are printed as written ("demo_step", not demo with a subscript).
   const std::string script = fmt::format(
-      "set terminal pngcairo size 1000,700 font ',10'\n"
+      "set terminal pngcairo noenhanced size 1000,700 font ',10'\n"
       "set output {png}\n"
       "set datafile separator ','\n"
       "set key autotitle columnhead\n"
@@ -62,7 +63,7 @@ bool plot_overlay(const std::vector<CurveFile>& curves, const std::string& png_p
   }
   if (!curves.empty()) plots += fmt::format(", {} using 1:2 with lines dt 2 lc 'black' title 'set-point'", hosted::gnuplot_quoted(curves.front().csv));
   const std::string script = fmt::format(
-      "set terminal pngcairo size 1000,600 font ',10'\n"
+      "set terminal pngcairo noenhanced size 1000,600 font ',10'\n"
       "set output {png}\n"
       "set datafile separator ','\n"
       "set grid\n"
