@@ -34,7 +34,7 @@ set_tests_properties(sil_emit_coefficients PROPERTIES LABELS sil FIXTURES_SETUP 
 
 add_test(NAME sil_scenarios_over_vcan
   COMMAND fopid-hil-run --out "${_sil}/runs" --coeffs-dir "${_sil}/coeffs"
-          "${_scen}/b1_step.json" "${_scen}/b2_step.json" "${_scen}/b1_step_dmeas.json"
+          "${_scen}/b1_step.json" "${_scen}/b2_step.json" "${_scen}/b2_step_noise.json" "${_scen}/b1_step_dmeas.json"
           "${_scen}/b2_step_dmeas.json" ${_fault_scenarios} "${_scen}/realtime_b2_1s.json")
 set_tests_properties(sil_scenarios_over_vcan PROPERTIES LABELS sil TIMEOUT 900
   FIXTURES_REQUIRED sil_coeffs FIXTURES_SETUP sil_results)

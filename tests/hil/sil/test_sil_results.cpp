@@ -77,7 +77,7 @@ TEST(SilOverVcan, B2DerivativeOnMeasurementEqualsInProcessReference) {
 TEST(SilOverVcan, EveryScenarioPassedItsAssertions) {
   const auto summary = nlohmann::json::parse(read_text(kSil + "/runs/summary.json"), nullptr, false);
   ASSERT_TRUE(summary.is_array());
-  EXPECT_EQ(summary.size(), 17u);  // four steps, twelve fault classes, one realtime run
+  EXPECT_EQ(summary.size(), 18u);  // five steps (one with sensor noise), twelve fault classes, one realtime run
   for (const auto& s : summary) EXPECT_TRUE(s["passed"].get<bool>()) << s.dump();
 }
 

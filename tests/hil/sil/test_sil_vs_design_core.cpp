@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -74,10 +75,27 @@ void compare(const std::string& scenario, const std::string& controller, const s
   for (const auto& p : s["setpoint"]["points"]) {
     cmd += " --step " + std::to_string(p[0].get<double>()) + ":" + std::to_string(p[1].get<double>());
   }
+  if (s.contains("noise")) {
+    // The same generator and seed as the SIL plant (common/hosted/measurement_noise).
+    std::ostringstream noise;
+    noise.precision(17);
+    noise << " --sensor-noise " << s["noise"]["std_pu"].get<double>() << " --noise-seed " << s["noise"]["seed"].get<std::uint64_t>();
+    cmd += noise.str();
+  }
+  cmd += " --format json";
   const std::string out = kSil + "/design_core_" + scenario + ".csv";
   cmd += " --out " + out;
   const auto r = run_command(cmd, kSil);
   ASSERT_EQ(r.exit_code, 0) << cmd << "\n" << r.err;
+  // The figures a run is judged on, predicted and measured, with one convention.
+  const auto predicted = nlohmann::json::parse(r.out);
+  const auto measured = nlohmann::json::parse(read_text(kSil + "/runs/" + scenario + "/metrics.json"));
+  EXPECT_NEAR(predicted["command"]["rms_about_mean_pu"].get<double>(),
+              measured["command"]["rms_about_mean_pu"].get<double>(), 1e-6) << scenario;
+  EXPECT_NEAR(predicted["command"]["at_limits_s"].get<double>(), measured["command"]["at_limits_s"].get<double>(), 1e-9)
+      << scenario;
+  EXPECT_NEAR(predicted["step"]["ss_error_pu"].get<double>(), measured["step"]["ss_error_pu"].get<double>(), 1e-6)
+      << scenario;
 
   const Columns ref = read_csv(out);
   const Columns vcan = read_csv(kSil + "/runs/" + scenario + "/trace.csv");
@@ -105,6 +123,10 @@ TEST(SilVsDesignCore, B1StepEqualsFopidTuneSimulate) {
 }
 TEST(SilVsDesignCore, B2StepEqualsFopidTuneSimulate) {
   compare("b2_step", "pid", "0.077937,0.026848,0.40557");
+}
+// With sensor noise: the prediction draws the SIL plant's noise sequence, so it still agrees.
+TEST(SilVsDesignCore, B2StepWithSensorNoiseEqualsFopidTuneSimulate) {
+  compare("b2_step_noise", "pid", "0.077937,0.026848,0.40557");
 }
 
 }  // namespace
