@@ -75,6 +75,7 @@ head, rows = table[0], table[1:]
 col = {k: i for i, k in enumerate(head)}
 # The demo scenario's conditions: unit step at 0.1 s, 5 pu/s set-point ramp, 3 s, field limits
 # +-5 pu, sensor noise 1e-4 pu with seed 1.
+passing = []
 for i in sorted(range(len(rows)), key=lambda i: -float(rows[i][col["wgc_rad_s"]])):
     gains = ",".join(rows[i][col[k]] for k in ("kp", "ki", "kd", "lambda", "mu"))
     out = subprocess.run([tune, "simulate", "--controller", "fopid", "--gains", gains, "--duration", "3",
@@ -84,16 +85,19 @@ for i in sorted(range(len(rows)), key=lambda i: -float(rows[i][col["wgc_rad_s"]]
     j = json.loads(out)
     got = {"ss_error": (j["step"] or {}).get("ss_error_pu"), "saturation_time_s": j["command"]["at_limits_s"],
            "command_rms_pu": j["command"]["rms_about_mean_pu"]}
-    ok = all(got[k] is not None and abs(got[k]) <= b.get("abs_max", float("inf")) and got[k] <= b.get("max", float("inf"))
-             for k, b in crit.items())
-    if ok:
-        print(f"row={i + 1}")
-        print(f"row {i + 1} (wgc {float(rows[i][col['wgc_rad_s']]):.4g} rad/s, PM {float(rows[i][col['pm_deg']]):.4g} deg): "
-              f"predicted " + ", ".join(f"{k} {v:.3g}" for k, v in got.items()), file=sys.stderr)
-        break
+    if all(got[k] is not None and abs(got[k]) <= b.get("abs_max", float("inf")) and got[k] <= b.get("max", float("inf"))
+           for k, b in crit.items()):
+        passing.append((i, got))
+print(f"{len(passing)} of {len(rows)} designs of the deployed front meet the requirements in their predicted step",
+      file=sys.stderr)
+if passing:
+    i, got = passing[0]
+    print(f"row={i + 1}")
+    print(f"the fastest: row {i + 1} (wgc {float(rows[i][col['wgc_rad_s']]):.4g} rad/s, PM {float(rows[i][col['pm_deg']]):.4g} deg), "
+          f"predicted " + ", ".join(f"{k} {v:.3g}" for k, v in got.items()), file=sys.stderr)
 else:
     print("pm=65")
-    print("no design of the deployed front meets the requirements in its predicted step; taking pm=65", file=sys.stderr)
+    print("none does; taking pm=65 (its SIL verdict will say why)", file=sys.stderr)
 PY
 )
 emit "$out/tune-deployed/pareto.csv" "$pick" avr_design --strict

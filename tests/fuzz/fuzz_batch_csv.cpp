@@ -1,7 +1,7 @@
 // Fuzz target: the `evaluate --batch` reader (host/cli/gains_batch).
 // Invariants: nothing crashes, leaks or invokes undefined behaviour; a file refused as a whole is a
-// UsageError with a message; in an accepted file every row echoes the header's width, and a row is
-// either numbers (all finite, one per cell) or an error naming its line.
+// UsageError with a message; in an accepted file every row echoes one cell per gain, and a row is
+// either one finite number per gain or an error naming its line.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       FOPID_FUZZ_CHECK(row.echoed.size() == want.size());
       FOPID_FUZZ_CHECK(row.line_no >= 2);
       if (row.error.empty()) {
-        FOPID_FUZZ_CHECK(!row.values.empty());
+        FOPID_FUZZ_CHECK(row.values.size() == want.size());
         for (const double v : row.values) FOPID_FUZZ_CHECK(std::isfinite(v));
       } else {
         FOPID_FUZZ_CHECK(row.values.empty() && row.error.find("line ") == 0);
