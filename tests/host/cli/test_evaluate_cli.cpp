@@ -174,3 +174,42 @@ TEST(CliEvaluate, PlantFileAndNoSplitChangeTheAnswer) {
   expect_usage_error("evaluate --controller fopid --gains 1,1,1,0.5,1.5 --approx refined --no-split",
                      "--no-split");
 }
+
+// One deployment profile: a profile file sets what the flags set, a flag overrides the file, and
+// the report records the profile it was computed under.
+TEST(CliEvaluate, AProfileFileActsLikeItsFlagsAndIsRecorded) {
+  const std::string b1 = "evaluate --controller fopid --gains 0.963224,0.359946,0.281638,0.549116,1.830795 "
+                         "--approx discrete --format json";
+  const fs::path slow = write("profile_2ms.json", R"({"ts_s": 0.002, "realization": "q31"})");
+  const CliRun by_file = run(b1 + " --profile " + slow.string());
+  const CliRun by_flags = run(b1 + " --ts 0.002 --realization q31");
+  const CliRun by_default = run(b1);
+  ASSERT_EQ(by_file.code, 0) << by_file.err;
+  ASSERT_EQ(by_flags.code, 0) << by_flags.err;
+  ASSERT_EQ(by_default.code, 0) << by_default.err;
+  const auto f = nlohmann::json::parse(by_file.out), g = nlohmann::json::parse(by_flags.out),
+             d = nlohmann::json::parse(by_default.out);
+  EXPECT_EQ(f, g);
+  EXPECT_NE(f["discrete"]["sampled"]["wgc_rad_s"], d["discrete"]["sampled"]["wgc_rad_s"]);
+  EXPECT_EQ(f["profile"]["ts_s"], 0.002);
+  EXPECT_EQ(f["profile"]["realization"], "q31");
+  EXPECT_EQ(d["profile"]["realization"], "float32");
+  // A flag given beside the file wins.
+  const auto over = nlohmann::json::parse(run(b1 + " --profile " + slow.string() + " --ts 0.001").out);
+  EXPECT_EQ(over["profile"]["ts_s"], 0.001);
+  EXPECT_EQ(over["profile"]["realization"], "q31");
+  expect_usage_error(b1 + " --profile " + write("bad_profile.json", R"({"ts": 1})").string(), "profile.ts is not a profile key");
+}
+
+// Exact fractional operators have no state space to step; the step is the profile's Oustaloup
+// model's, and the report says so.
+TEST(CliEvaluate, StepWorksWithExactOperators) {
+  const CliRun r = run("evaluate --controller fopid --gains 0.963224,0.359946,0.281638,0.549116,1.830795 --step");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("step of the stand-in model: Oustaloup"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("step: overshoot"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(
+      run("evaluate --controller fopid --gains 0.963224,0.359946,0.281638,0.549116,1.830795 --step --format json").out);
+  EXPECT_TRUE(j["overshoot_pct"].is_number());
+  EXPECT_NE(j["step_model"].get<std::string>().find("Oustaloup"), std::string::npos);
+}
