@@ -39,8 +39,10 @@ LONG = {
 
 
 def front(path):
+    # pareto.csv opens with '#' comment lines (the deployment profile and the front's origin).
     with open(path) as f:
-        return [(float(r["wgc_rad_s"]), float(r["pm_deg"])) for r in csv.DictReader(f)]
+        rows = csv.DictReader(line for line in f if not line.startswith("#"))
+        return [(float(r["wgc_rad_s"]), float(r["pm_deg"])) for r in rows]
 
 
 def nondominated(points):
