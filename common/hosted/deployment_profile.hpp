@@ -11,14 +11,14 @@
 // under as `to_json` (run.json, emitted JSON) or `one_line` (a comment line of a CSV).
 //
 // Why these defaults: 1 ms is the period of the CAN protocol's measurement frame; float32 is the
-// F407 board's arithmetic; the Oustaloup band [0.01, 1000] rad/s spans the AVR loop's crossovers
-// (1 to 50 rad/s) by two decades and more on each side and ends below Nyquist (pi/Ts = 3142
-// rad/s). The paper approximates on [0.01, 100]; its fronts cross over at up to 50 rad/s, where
-// that band's upper corner already bends the phase (`--band 0.01,100` reproduces the paper's
+// F407 board's arithmetic; the Oustaloup band [0.01, 1000] rad/s reaches about a decade above the
+// highest crossover of the paper's Table 1 (C1, 111 rad/s) and ends below Nyquist (pi/Ts = 3142
+// rad/s). The paper approximates on [0.01, 100], which ends near B1's crossover (48.9 rad/s) and
+// below C1's, where its upper corner bends the phase (`--band 0.01,100` reproduces the paper's
 // figures). Order 5 is the paper's ("5th order" Oustaloup). One sample of computation delay is
 // what a controller that sends its command at the next period edge has. +-5 pu are the
-// field-voltage limits of the SIL plant, and the Q31 full scales (1 pu error, 5 pu command) are
-// the smallest that carry a unit step's error and that command range.
+// field-voltage limits of the SIL plant, and the Q31 full scales (1 pu error, 5 pu command) match
+// a unit step's error and that command range.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>

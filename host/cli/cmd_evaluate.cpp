@@ -149,6 +149,7 @@ std::string run_batch(const EvaluateArgs& a, ControllerKind kind, const AvrPlant
   deployed.approx.method = Approx::oustaloup;
   deployed.approx.split_integer = true;
   deployed.step = false;
+  deployed.stability = false;  // only its noise gain is used
   const std::vector<std::string> want =
       kind == ControllerKind::pid ? std::vector<std::string>{"kp", "ki", "kd"}
                                   : std::vector<std::string>{"kp", "ki", "kd", "lambda", "mu"};

@@ -27,13 +27,12 @@ void add_profile_options(CLI::App* cmd, ProfileArgs& a) {
   a.cmd = cmd;
   const char* group = "Deployment profile (the same defaults in every subcommand; a flag overrides --profile)";
   cmd->add_option("--profile", a.file, "deployment profile JSON (keys as in the emitted JSON's \"profile\")")->group(group);
-  cmd->add_option("--ts", a.ts_s, "sample time Ts in seconds")->capture_default_str()->group(group);
+  cmd->add_option("--ts", a.ts_s, "sample time Ts in seconds")->group(group);
   cmd->add_option("--realization", a.realization,
                   "coefficient and arithmetic format of the deployed controller: float32 (delta-form "
                   "first-order sections, compensated state sums), q31 (Q31 signals, Q62 states, 64-bit "
                   "products, round-to-nearest, saturation) or float64")
       ->check(CLI::IsMember({"float32", "q31", "float64"}))
-      ->capture_default_str()
       ->group(group);
   cmd->add_option("--method", a.method,
                   "discretisation of each real pole/zero: tustin (bilinear, exact at low frequency to "
@@ -41,34 +40,26 @@ void add_profile_options(CLI::App* cmd, ProfileArgs& a) {
                   "(z = exp(-w Ts), DC gain corrected; 0.07 dB / 0.27 deg for C1 at 1 ms, but every pole "
                   "stays positive up to Nyquist)")
       ->check(CLI::IsMember({"tustin", "matched"}))
-      ->capture_default_str()
       ->group(group);
   cmd->add_option("--prewarp", a.prewarp_rad_s, "Tustin pre-warping frequency in rad/s (0: none)")
-      ->capture_default_str()
       ->group(group);
   cmd->add_option("--order", a.order, "Oustaloup order N (1..20): 2N+1 zero/pole pairs per operator")
-      ->capture_default_str()
       ->group(group);
   cmd->add_option("--band", a.band, "Oustaloup band WB,WH in rad/s (WH below Nyquist pi/Ts when deployed)")
-      ->capture_default_str()
       ->group(group);
   cmd->add_option("--rolloff", a.rolloff_rad_s,
                   "derivative roll-off pole wr in rad/s: Kd s s^(mu-1) wr/(s + wr); 0 = min(WH, 1/Ts)")
-      ->capture_default_str()
       ->group(group);
   cmd->add_option("--delay", a.delay_samples, "computation delay in samples (command applied n periods later)")
-      ->capture_default_str()
       ->group(group);
-  cmd->add_option("--limits", a.limits, "command saturation UMIN,UMAX in pu")->capture_default_str()->group(group);
-  cmd->add_option("--error-fs", a.error_fs, "Q31: error (pu) represented by 2^31")->capture_default_str()->group(group);
+  cmd->add_option("--limits", a.limits, "command saturation UMIN,UMAX in pu")->group(group);
+  cmd->add_option("--error-fs", a.error_fs, "Q31: error (pu) represented by 2^31")->group(group);
   cmd->add_option("--command-fs", a.command_fs, "Q31: command (pu) represented by 2^31")
-      ->capture_default_str()
       ->group(group);
   cmd->add_option("--derivative", a.derivative,
                   "what the derivative acts on: error (a set-point step kicks it) or measurement (no kick); "
                   "margins are the same, the set-point response differs")
       ->check(CLI::IsMember({"error", "measurement"}))
-      ->capture_default_str()
       ->group(group);
 }
 
