@@ -28,6 +28,7 @@ std::string flag_of(const std::string& field) {
       {"refinement.ends_share", "--refine-ends"},
       {"refinement.relative_share", "--refine-relative"},
       {"refinement.repair_share", "--refine-repair"},
+      {"refinement.bisect_share", "--refine-bisect"},
       {"refinement.gap_share", "--refine-gaps"},
       {"refinement.children_per_round", "--pop"},
       {"bounds", "--bounds"},

@@ -99,7 +99,8 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
     cmd.add_option("--preset", a.preset,
                    "default: gamultiobj with Cr 0.2 and 130 generations (with --approx discrete and no --step-test: "
                    "canonical, 110 generations), then 17 rounds of front refinement (--refine, --refine-extend 0.5; without --approx "
-                   "discrete also --refine-gaps 0.6, and for the FOPID --refine-repair 0.4), corner start, "
+                   "discrete also --refine-gaps 0.6, and --refine-repair 0.4 for the FOPID, --refine-bisect 0.2 for "
+                   "the PID), corner start, "
                    "archive of 200 (about the paper's evaluation count); "
                    "paper: the paper's configuration (Cr 0.8, 150 generations, no refinement, the final "
                    "population's front). Options given explicitly override either")
@@ -145,6 +146,11 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
                    "one-variable step made infeasible, along one other variable each, towards a lower violation; default "
                    "preset 0.4 for the FOPID without --approx discrete, else 0")
         ->capture_default_str();
+    cmd.add_option("--refine-bisect", a.refine_bisect,
+                   "share of each refinement round's evaluations spent on bisections between the children a "
+                   "one-variable step made infeasible and their parents, along that variable, towards the "
+                   "feasible set's edge; default preset 0.2 for the PID without --approx discrete, else 0")
+        ->capture_default_str();
     cmd.add_option("--refine-sigma", a.refine_sigma,
                    "START,END: perturbation standard deviation as a fraction of each variable's range, "
                    "geometric from START (first round) to END (last)")
@@ -171,11 +177,13 @@ void apply_tune_preset(const CLI::App& cmd, TuneArgs& a) {
   // The ideal FOPID front's tail (mu = 2, wgc rising with kd) is a thin feasible sheet sparsely
   // held: children from the edges of its gaps, and line searches back onto the sheet from the
   // steps that leave it, fill it (seed table in host/tune/README.md). The ideal PID front has no
-  // such sheet and gains from the gap children alone; on the deployed problem neither raised the
-  // worst seed, so it keeps the plain refinement.
+  // such sheet; one of its branches starts at a feasibility edge (kp = ki = 0, kd just giving the
+  // loop a crossover) that bisection from the steps overshooting it reaches. On the deployed problem
+  // none of the three raised the worst seed, so it keeps the plain refinement.
   if (a.approx != "discrete") {
     if (cmd.count("--refine-gaps") == 0) a.refine_gaps = 0.6;
     if (cmd.count("--refine-repair") == 0 && a.controller == "fopid") a.refine_repair = 0.4;
+    if (cmd.count("--refine-bisect") == 0 && a.controller == "pid") a.refine_bisect = 0.2;
   }
   if (cmd.count("--corners") == 0 && cmd.count("--no-corners") == 0) a.corners = true;
   if (cmd.count("--archive") == 0) a.archive = 200;
@@ -215,6 +223,7 @@ tune::TuneConfig config_from_args(const TuneArgs& a, const std::string& rng, dou
   c.refinement.relative_share = a.refine_relative;
   c.refinement.repair_share = a.refine_repair;
   c.refinement.gap_share = a.refine_gaps;
+  c.refinement.bisect_share = a.refine_bisect;
   {
     const auto sg = parse_number_list(a.refine_sigma, "--refine-sigma");
     if (sg.size() != 2) throw UsageError("--refine-sigma needs START,END");

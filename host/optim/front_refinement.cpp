@@ -32,6 +32,10 @@ void validate(const FrontRefinementOptions& o) {
   if (!(o.repair_share >= 0.0 && o.repair_share < 1.0)) {
     throw hosted::InputError("refinement.repair_share", "refinement repair_share must be in [0, 1)");
   }
+  if (!(o.bisect_share >= 0.0 && o.repair_share + o.bisect_share < 1.0)) {
+    throw hosted::InputError("refinement.bisect_share",
+                             "refinement bisect_share must be >= 0 and below 1 - repair_share (a round needs a child)");
+  }
   if (!(o.extension_share >= 0.0 && o.extension_share <= 1.0)) {
     throw hosted::InputError("refinement.extension_share", "refinement extension_share must be in [0, 1]");
   }
@@ -168,6 +172,55 @@ std::size_t repair_children(const Problem& problem, ParetoArchive& archive, cons
   return spent;
 }
 
+// Bisection between the children a one-variable step (or a boundary mutation) made infeasible and
+// their parents, along the variable that moved: the parent is feasible, so the interval holds the
+// feasible set's edge. Searches from eligible children in random order, kBisectSteps probes each,
+// one batch per probe, until `budget` evaluations are spent; every probe is offered to the
+// archive. Returns the evaluations spent.
+std::size_t bisect_children(const Problem& problem, ParetoArchive& archive, const Population& children,
+                            const std::vector<std::size_t>& moved, const std::vector<double>& moved_from,
+                            std::size_t budget, RandomSource& rng, ThreadPool& pool) {
+  constexpr std::size_t kBisectSteps = 6;
+  const std::size_t dim = problem.dimension();
+  std::vector<std::size_t> eligible;
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    const double v = children.violation(i);
+    if (moved[i] < dim && v > 0.0 && std::isfinite(v)) eligible.push_back(i);
+  }
+  const std::size_t n = std::min(eligible.size(), std::max<std::size_t>(1, budget / kBisectSteps));
+  for (std::size_t k = 0; k < n; ++k) std::swap(eligible[k], eligible[k + rng.index(eligible.size() - k)]);
+  struct Search {
+    std::size_t child;
+    double feasible;
+    double infeasible;
+  };
+  std::vector<Search> active;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = eligible[k];
+    active.push_back({i, moved_from[i], children.x(i)[moved[i]]});
+  }
+  std::size_t spent = 0;
+  Population probes;
+  for (std::size_t step = 0; step < kBisectSteps && !active.empty() && spent < budget; ++step) {
+    if (active.size() > budget - spent) active.resize(budget - spent);
+    probes.reset(active.size(), dim, problem.objective_count());
+    for (std::size_t a = 0; a < active.size(); ++a) {
+      const auto c = children.x(active[a].child);
+      auto x = probes.x(a);
+      std::copy(c.begin(), c.end(), x.begin());
+      x[moved[active[a].child]] = 0.5 * (active[a].feasible + active[a].infeasible);
+    }
+    evaluate_batch(problem, probes, 0, probes.size(), pool);
+    spent += probes.size();
+    offer_resolving(problem, archive, probes, pool);
+    for (std::size_t a = 0; a < active.size(); ++a) {
+      const double mid = probes.x(a)[moved[active[a].child]];
+      (probes.violation(a) == 0.0 ? active[a].feasible : active[a].infeasible) = mid;
+    }
+  }
+  return spent;
+}
+
 }  // namespace
 
 std::size_t refine_front(const Problem& problem, ParetoArchive& archive, const FrontRefinementOptions& o,
@@ -178,10 +231,14 @@ std::size_t refine_front(const Problem& problem, ParetoArchive& archive, const F
   const std::size_t dim = problem.dimension();
   // The repair's evaluations come out of each round's children, so a round costs the same.
   const auto repair_budget = static_cast<std::size_t>(std::lround(o.repair_share * static_cast<double>(o.children_per_round)));
-  const std::size_t n_children = o.children_per_round - std::min(repair_budget, o.children_per_round - 1);
+  const auto bisect_budget = static_cast<std::size_t>(std::lround(o.bisect_share * static_cast<double>(o.children_per_round)));
+  const std::size_t n_children =
+      o.children_per_round - std::min(repair_budget + bisect_budget, o.children_per_round - 1);
   Population children(n_children, dim, problem.objective_count());
   std::vector<std::size_t> stepped(n_children, dim);  // the variable a child's one-variable step moved
   std::vector<double> step_fraction(n_children, 0.0);  // and by how much, as a fraction of its range
+  std::vector<std::size_t> moved(n_children, dim);  // the variable a step or a boundary mutation moved
+  std::vector<double> moved_from(n_children, 0.0);  // and the parent's value of it
   std::size_t evaluations = 0;
   for (std::size_t r = 0; r < o.rounds; ++r) {
     const Population& front = archive.members();
@@ -211,6 +268,7 @@ std::size_t refine_front(const Problem& problem, ParetoArchive& archive, const F
       const auto parent = front.x(p);
       auto x = children.x(k);
       stepped[k] = dim;
+      moved[k] = dim;
       if (k < n_ends && o.extension_share > 0.0 && rng.uniform() < o.extension_share && !near[k % nobj].empty()) {
         const auto other = front.x(near[k % nobj][rng.index(near[k % nobj].size())]);
         const double reach = 2.0 * (1.0 - rng.uniform());
@@ -222,6 +280,8 @@ std::size_t refine_front(const Problem& problem, ParetoArchive& archive, const F
       std::copy(parent.begin(), parent.end(), x.begin());
       const std::size_t j = rng.index(dim);
       const double step = sigma * (hi[j] - lo[j]) * rng.normal();
+      moved[k] = j;
+      moved_from[k] = parent[j];
       // Boundary mutation (Michalewicz): fronts of box-bounded problems often end on a bound.
       if (rng.uniform() < o.boundary_probability) {
         x[j] = step > 0.0 ? hi[j] : lo[j];
@@ -240,8 +300,11 @@ std::size_t refine_front(const Problem& problem, ParetoArchive& archive, const F
     const std::size_t repaired = repair_budget > 0 ? repair_children(problem, archive, children, stepped, step_fraction,
                                                                       repair_budget, rng, pool)
                                                    : 0;
-    evaluations += children.size() + repaired;
-    if (observer) observer(r + 1, children.size() + repaired);
+    const std::size_t bisected = bisect_budget > 0 ? bisect_children(problem, archive, children, moved, moved_from,
+                                                                      bisect_budget, rng, pool)
+                                                   : 0;
+    evaluations += children.size() + repaired + bisected;
+    if (observer) observer(r + 1, children.size() + repaired + bisected);
   }
   return evaluations;
 }

@@ -43,6 +43,16 @@
 // kd) a step in one variable leaves it and one in another brings it back; comparing violations
 // compares the distance to the sheet as long as the violation's discrete parts (an unstable loop's
 // 1 + right-half-plane poles) stay the same along the search.
+//
+// Bisection: a share `bisect_share` of each round's evaluations (also taken from its children) goes
+// to bisections between the children a one-variable step or a boundary mutation made infeasible
+// and their parents, along the variable that moved: six probes each, keeping the feasible end, so
+// a search ends within 1/64 of the step from the feasible set's edge. Searches start from eligible
+// children in random order, one batch per probe; every probe is offered to the archive. Where a
+// front's stretch ends on such an edge (the AVR PID's branch that starts where kp = ki = 0 and kd
+// just gives the loop a gain crossover, the phase margin rising steeply towards it), one-variable
+// steps from its members overshoot it as often as they approach it; the bisection turns each
+// overshoot into a point at the edge.
 #include <cstddef>
 #include <functional>
 
@@ -64,6 +74,7 @@ struct FrontRefinementOptions {
   double relative_share = 0.0;
   double repair_share = 0.0;
   double gap_share = 0.0;
+  double bisect_share = 0.0;  // repair_share + bisect_share < 1
 };
 
 // Throws hosted::InputError naming the field (refinement.sigma_start, refinement.ends_share, ...).

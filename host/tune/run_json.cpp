@@ -48,7 +48,8 @@ nlohmann::json run_json(const TuneConfig& c, const TuneResult& r) {
         {"extension_share", c.refinement.extension_share},
         {"relative_share", c.refinement.relative_share},
         {"gap_share", c.refinement.gap_share},
-        {"repair_share", c.refinement.repair_share}}},
+        {"repair_share", c.refinement.repair_share},
+        {"bisect_share", c.refinement.bisect_share}}},
       {"front", c.archive_size > 0 ? "external archive of every feasible non-dominated candidate evaluated, "
                                      "thinned by crowding distance to archive_size"
                                    : "feasible first front of the final population"},

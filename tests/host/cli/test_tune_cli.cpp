@@ -142,6 +142,11 @@ TEST(CliTune, BadInputExitsTwoAndLeavesDirUntouched) {
       {"tune --refine-extend 1.5 --out " + d.string(), "--refine-extend"},
       {"tune --refine-relative -0.5 --out " + d.string(), "--refine-relative"},
       {"tune --refine-ends 2 --out " + d.string(), "--refine-ends"},
+      {"tune --refine-bisect -0.1 --out " + d.string(), "--refine-bisect"},
+      {"tune --refine-bisect nan --out " + d.string(), "--refine-bisect"},
+      {"tune --refine-repair 0.5 --refine-bisect 0.5 --out " + d.string(), "--refine-bisect"},
+      {"tune --refine-repair 1 --out " + d.string(), "--refine-repair"},
+      {"tune --refine-gaps 1.5 --out " + d.string(), "--refine-gaps"},
       {"tune --objectives wgc,pm,noise --out " + d.string(), "--objectives wgc,pm,noise needs --approx discrete"},
       {"tune --approx discrete --objectives wgc,noise --out " + d.string(), "--objectives must be wgc,pm or wgc,pm,noise"},
       // Counts do not wrap or clamp, and a run that could not finish or fit is refused up front.
@@ -278,10 +283,19 @@ TEST(CliTune, DefaultPresetAndPaperPreset) {
   const std::string small = " --pop 40 --gen 10 --elite 6 --seed 4 --quiet --out ";
   for (const auto& r : run_each({"tune --threads 1" + small + (d / "pa").string(),
                                  "tune --threads 2" + small + (d / "pb").string(),
-                                 "tune --preset paper --threads 2" + small + (d / "pp").string()})) {
+                                 "tune --preset paper --threads 2" + small + (d / "pp").string(),
+                                 "tune --controller pid --threads 1" + small + (d / "qa").string(),
+                                 "tune --controller pid --threads 2" + small + (d / "qb").string()})) {
     ASSERT_EQ(r.code, 0) << r.err;
   }
   EXPECT_EQ(slurp(d / "pa" / "pareto.csv"), slurp(d / "pb" / "pareto.csv"));
+  // The PID's preset bisects instead of repairing, at any thread count to the same bytes.
+  EXPECT_EQ(slurp(d / "qa" / "pareto.csv"), slurp(d / "qb" / "pareto.csv"));
+  const auto jq = nlohmann::json::parse(slurp(d / "qa" / "run.json"));
+  EXPECT_DOUBLE_EQ(jq["config"]["refinement"]["bisect_share"].get<double>(), 0.2);
+  EXPECT_DOUBLE_EQ(jq["config"]["refinement"]["repair_share"].get<double>(), 0.0);
+  EXPECT_LE(jq["evaluations"].get<int>(), 40 + 10 * 34 + 17 * 40);
+  EXPECT_GE(jq["evaluations"].get<int>(), 40 + 10 * 34 + 17 * 32);
   const auto ja = nlohmann::json::parse(slurp(d / "pa" / "run.json"));
   const auto jp = nlohmann::json::parse(slurp(d / "pp" / "run.json"));
   EXPECT_EQ(ja["config"]["archive_size"], 200);
@@ -295,6 +309,7 @@ TEST(CliTune, DefaultPresetAndPaperPreset) {
   EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["repair_share"].get<double>(), 0.4);
   EXPECT_DOUBLE_EQ(jp["config"]["refinement"]["gap_share"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(jp["config"]["refinement"]["repair_share"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["bisect_share"].get<double>(), 0.0);  // the FOPID's
   EXPECT_EQ(ja["hypervolume"]["per_generation"].size(), 11u + 17u);
   EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["extension_share"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["relative_share"].get<double>(), 0.0);

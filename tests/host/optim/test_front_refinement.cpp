@@ -92,6 +92,14 @@ TEST(FrontRefinement, RejectsBadOptions) {
   o.repair_share = 1.0;  // a round needs one child to start a search from
   EXPECT_THROW(validate(o), fopid::hosted::InputError);
   o = {};
+  o.repair_share = 0.5;
+  o.bisect_share = 0.5;  // together they leave no child
+  EXPECT_THROW(validate(o), fopid::hosted::InputError);
+  o.bisect_share = -0.1;
+  EXPECT_THROW(validate(o), fopid::hosted::InputError);
+  o.bisect_share = std::nan("");
+  EXPECT_THROW(validate(o), fopid::hosted::InputError);
+  o = {};
   EXPECT_NO_THROW(validate(o));
 }
 
@@ -305,4 +313,75 @@ TEST(FrontRefinement, GapChildrenStepFromTheEdgesOfTheWidestGap) {
   }
   EXPECT_GT(counted, 100u);
   EXPECT_GT(edges, counted * 9 / 10) << edges << " of " << counted;
+}
+
+namespace {
+
+// One best point: f = (-x0, x1) on [0, 10]^2, feasible where x0 <= kEdge (violation 1 + the
+// overshoot, a discrete part as the AVR problem's). The front is the single point (kEdge, 0); a
+// run's distance to it is kEdge minus the best feasible x0 it evaluated.
+constexpr double kEdge = 7.3137;
+
+class Edge final : public Problem {
+ public:
+  std::size_t dimension() const override { return 2; }
+  std::size_t objective_count() const override { return 2; }
+  const std::vector<double>& lower_bounds() const override { return lo_; }
+  const std::vector<double>& upper_bounds() const override { return hi_; }
+  double evaluate(std::span<const double> x, std::span<double> f) const override {
+    f[0] = -x[0];
+    f[1] = x[1];
+    const double v = x[0] > kEdge ? 1.0 + (x[0] - kEdge) : 0.0;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    ++evaluations;
+    if (v == 0.0) best_x0 = std::max(best_x0, x[0]);
+    return v;
+  }
+  mutable std::size_t evaluations = 0;
+  mutable double best_x0 = 0.0;
+
+ private:
+  std::vector<double> lo_{0, 0}, hi_{10, 10};
+  mutable std::mutex mutex_;
+};
+
+struct EdgeOutcome {
+  std::size_t evaluations;
+  double distance;
+};
+
+EdgeOutcome refine_edge(double bisect_share) {
+  const Edge edge;
+  Population start(1, 2, 2);
+  start.x(0)[0] = 5.0;
+  start.x(0)[1] = 0.0;
+  start.f(0)[0] = -5.0;
+  start.f(0)[1] = 0.0;
+  start.violation(0) = 0.0;
+  ParetoArchive archive(10, 2, 2);
+  archive.offer(start);
+  auto rng = make_random_source("prng", 3);
+  ThreadPool pool(2);
+  FrontRefinementOptions o;
+  o.rounds = 5;
+  o.children_per_round = 100;
+  o.bisect_share = bisect_share;
+  const std::size_t n = refine_front(edge, archive, o, *rng, pool);
+  EXPECT_EQ(n, edge.evaluations);
+  return {n, kEdge - edge.best_x0};
+}
+
+}  // namespace
+
+// Steps from the best member overshoot the edge as often as they approach it; bisecting each
+// overshoot back towards its parent ends within 1/64 of the step from the edge. At the same budget
+// the bisecting run ends two orders of magnitude closer to the front.
+TEST(FrontRefinement, BisectionTurnsStepsThatOvershootAFeasibilityEdgeIntoPointsAtIt) {
+  const EdgeOutcome plain = refine_edge(0.0), bisected = refine_edge(0.3);
+  EXPECT_EQ(plain.evaluations, 500u);
+  EXPECT_LE(bisected.evaluations, 500u);
+  EXPECT_GE(bisected.evaluations, 5u * 70u);
+  EXPECT_GE(plain.distance, 0.0);
+  EXPECT_GE(bisected.distance, 0.0);
+  EXPECT_LT(bisected.distance, 0.01 * plain.distance) << plain.distance << " without bisection";
 }
