@@ -99,7 +99,7 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
     cmd.add_option("--preset", a.preset,
                    "default: gamultiobj with Cr 0.2 and 130 generations (with --approx discrete and no --step-test: "
                    "canonical, 110 generations), then 17 rounds of front refinement (--refine, --refine-extend 0.5; without --approx "
-                   "discrete also --refine-gaps 0.6, and --refine-repair 0.4 for the FOPID, --refine-bisect 0.2 for "
+                   "discrete also --refine-gaps 0.6, and --refine-repair 0.6 with --refine-relative 0.5 for the FOPID, --refine-bisect 0.2 for "
                    "the PID), corner start, "
                    "archive of 200 (about the paper's evaluation count); "
                    "paper: the paper's configuration (Cr 0.8, 150 generations, no refinement, the final "
@@ -136,15 +136,17 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
         ->capture_default_str();
     cmd.add_option("--refine-relative", a.refine_relative,
                    "share of the refinement's one-variable steps taken relative to the variable's value "
-                   "(x exp(10 sigma N)) instead of its range; 0 in both presets");
+                   "(x exp(10 sigma N)) instead of its range; default preset 0.5 for the FOPID without --approx "
+                   "discrete, else 0");
     cmd.add_option("--refine-gaps", a.refine_gaps,
                    "share of the refinement children not of an end whose parent is an edge of a gap of the front, "
                    "the gap drawn in proportion to the rectangle between its edges (two objectives)")
         ->capture_default_str();
     cmd.add_option("--refine-repair", a.refine_repair,
                    "share of each refinement round's evaluations spent on line searches from the children a "
-                   "one-variable step made infeasible, along one other variable each, towards a lower violation; default "
-                   "preset 0.4 for the FOPID without --approx discrete, else 0")
+                   "one-variable step made infeasible, along one other variable each, towards a lower violation, each "
+                   "search that ends on the front continuing along the secant up to 8 times; default "
+                   "preset 0.6 for the FOPID without --approx discrete, else 0")
         ->capture_default_str();
     cmd.add_option("--refine-bisect", a.refine_bisect,
                    "share of each refinement round's evaluations spent on bisections between the children a "
@@ -176,13 +178,15 @@ void apply_tune_preset(const CLI::App& cmd, TuneArgs& a) {
   if (cmd.count("--refine-extend") == 0) a.refine_extend = 0.5;
   // The ideal FOPID front's tail (mu = 2, wgc rising with kd) is a thin feasible sheet sparsely
   // held: children from the edges of its gaps, and line searches back onto the sheet from the
-  // steps that leave it, fill it (seed table in host/tune/README.md). The ideal PID front has no
+  // steps that leave it and on along it, fill it (seed table in host/tune/README.md); its low end
+  // lies at kd of a few hundredths, where relative steps stay fine. The ideal PID front has no
   // such sheet; one of its branches starts at a feasibility edge (kp = ki = 0, kd just giving the
   // loop a crossover) that bisection from the steps overshooting it reaches. On the deployed problem
   // none of the three raised the worst seed, so it keeps the plain refinement.
   if (a.approx != "discrete") {
     if (cmd.count("--refine-gaps") == 0) a.refine_gaps = 0.6;
-    if (cmd.count("--refine-repair") == 0 && a.controller == "fopid") a.refine_repair = 0.4;
+    if (cmd.count("--refine-repair") == 0 && a.controller == "fopid") a.refine_repair = 0.6;
+    if (cmd.count("--refine-relative") == 0 && a.controller == "fopid") a.refine_relative = 0.5;
     if (cmd.count("--refine-bisect") == 0 && a.controller == "pid") a.refine_bisect = 0.2;
   }
   if (cmd.count("--corners") == 0 && cmd.count("--no-corners") == 0) a.corners = true;

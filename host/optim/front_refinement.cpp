@@ -110,22 +110,32 @@ Gaps front_gaps(const Population& front) {
 // each (drawn at random). The feasible set passes through the parent, so the search starts with
 // the child's own step, as a fraction of the range, in a random direction; a step is accepted when
 // it lowers the violation and is then doubled; a failure reverses it (the first time at the same
-// size, then halved). At most kRepairSteps steps, all searches together one batch at a time,
-// until `budget` evaluations are spent. Every point is offered to the archive. Returns the
-// evaluations spent.
+// size, then halved); at most kRepairSteps steps. A search that ends on a feasible point the
+// archive admits continues along the sheet it found: the next point is predicted along the secant
+// from the previous point on the sheet (the parent first) and, when infeasible, corrected by a
+// new line search along the same variable, at most kContinuations times. All searches together
+// one batch at a time, until `budget` evaluations are spent. Every point is offered to the
+// archive. Returns the evaluations spent.
 std::size_t repair_children(const Problem& problem, ParetoArchive& archive, const Population& children,
                             const std::vector<std::size_t>& stepped, const std::vector<double>& step_fraction,
+                            const std::vector<double>& moved_from,
                             std::size_t budget, RandomSource& rng, ThreadPool& pool) {
   constexpr std::size_t kRepairSteps = 6;
+  constexpr std::size_t kContinuations = 8;
   const auto& lo = problem.lower_bounds();
   const auto& hi = problem.upper_bounds();
   const std::size_t dim = problem.dimension();
   struct Search {
-    std::vector<double> x;
-    double violation;
-    std::size_t variable;
-    double step;
+    std::vector<double> x;  // the last infeasible point, or the predicted one
+    double violation = 0.0;
+    std::size_t variable = 0;
+    double step = 0.0;
+    double first_step = 0.0;
     bool turned = false;
+    std::vector<double> on_sheet;  // the last feasible point: the parent, then each admitted end
+    bool predicted = false;        // x is a prediction, to be evaluated as it is
+    std::size_t continuations = 0;
+    std::size_t steps_left = kRepairSteps;
   };
   std::vector<Search> active;
   for (std::size_t i = 0; i < children.size() && active.size() < budget && dim > 1; ++i) {
@@ -134,27 +144,60 @@ std::size_t repair_children(const Problem& problem, ParetoArchive& archive, cons
     const std::size_t k = (stepped[i] + 1 + rng.index(dim - 1)) % dim;
     const double h = step_fraction[i] * (hi[k] - lo[k]) * (rng.uniform() < 0.5 ? -1.0 : 1.0);
     const auto x = children.x(i);
-    active.push_back({std::vector<double>(x.begin(), x.end()), v, k, h});
+    Search sr;
+    sr.x.assign(x.begin(), x.end());
+    sr.violation = v;
+    sr.variable = k;
+    sr.step = sr.first_step = h;
+    sr.on_sheet = sr.x;
+    sr.on_sheet[stepped[i]] = moved_from[i];
+    active.push_back(std::move(sr));
   }
   std::size_t spent = 0;
   Population probes;
-  for (std::size_t step = 0; step < kRepairSteps && !active.empty() && spent < budget; ++step) {
+  for (std::size_t probe = 0; probe < (kRepairSteps + 1) * (kContinuations + 1) && !active.empty() && spent < budget;
+       ++probe) {
     if (active.size() > budget - spent) active.resize(budget - spent);
     probes.reset(active.size(), dim, problem.objective_count());
     for (std::size_t a = 0; a < active.size(); ++a) {
       auto x = probes.x(a);
       std::copy(active[a].x.begin(), active[a].x.end(), x.begin());
       const std::size_t k = active[a].variable;
-      x[k] = std::clamp(x[k] + active[a].step, lo[k], hi[k]);
+      if (!active[a].predicted) x[k] = std::clamp(x[k] + active[a].step, lo[k], hi[k]);
     }
     evaluate_batch(problem, probes, 0, probes.size(), pool);
     spent += probes.size();
+    std::vector<char> admitted(active.size(), 0);  // as the batch arrives; a pending verdict is resolved by the offer
+    for (std::size_t a = 0; a < active.size(); ++a) {
+      admitted[a] = probes.violation(a) == 0.0 && archive.would_admit(probes.f(a)) ? 1 : 0;
+    }
     offer_resolving(problem, archive, probes, pool);
     std::vector<Search> next;
     for (std::size_t a = 0; a < active.size(); ++a) {
       Search s = std::move(active[a]);
       const double v = probes.violation(a);
-      if (v == 0.0) continue;  // feasible: the archive was offered it
+      if (v == 0.0) {  // feasible: the archive was offered it
+        if (admitted[a] == 0 || probes.deferred_pending(a) || s.continuations == kContinuations) continue;
+        const auto x = probes.x(a);
+        for (std::size_t j = 0; j < dim; ++j) s.x[j] = std::clamp(x[j] + (x[j] - s.on_sheet[j]), lo[j], hi[j]);
+        s.on_sheet.assign(x.begin(), x.end());
+        s.predicted = true;
+        s.step = s.first_step;
+        s.turned = false;
+        s.steps_left = kRepairSteps;
+        ++s.continuations;
+        next.push_back(std::move(s));
+        continue;
+      }
+      if (s.predicted) {  // the prediction left the sheet: correct it
+        const auto x = probes.x(a);
+        s.x.assign(x.begin(), x.end());
+        s.violation = v;
+        s.predicted = false;
+        next.push_back(std::move(s));
+        continue;
+      }
+      if (--s.steps_left == 0) continue;
       if (v < s.violation) {
         const auto x = probes.x(a);
         s.x.assign(x.begin(), x.end());
@@ -297,7 +340,7 @@ std::size_t refine_front(const Problem& problem, ParetoArchive& archive, const F
     }
     evaluate_batch(problem, children, 0, children.size(), pool);
     offer_resolving(problem, archive, children, pool);
-    const std::size_t repaired = repair_budget > 0 ? repair_children(problem, archive, children, stepped, step_fraction,
+    const std::size_t repaired = repair_budget > 0 ? repair_children(problem, archive, children, stepped, step_fraction, moved_from,
                                                                       repair_budget, rng, pool)
                                                    : 0;
     const std::size_t bisected = bisect_budget > 0 ? bisect_children(problem, archive, children, moved, moved_from,

@@ -42,7 +42,12 @@
 // feasible set is a thin sheet through the parent (the AVR FOPID's tail, where kp has to rise with
 // kd) a step in one variable leaves it and one in another brings it back; comparing violations
 // compares the distance to the sheet as long as the violation's discrete parts (an unstable loop's
-// 1 + right-half-plane poles) stay the same along the search.
+// 1 + right-half-plane poles) stay the same along the search. A search that ends on a feasible
+// point the archive admits continues along the sheet (predictor-corrector continuation): the next
+// point is the last one plus the secant from the previous point on the sheet (the parent first),
+// corrected by a new line search along the same variable when it is infeasible, up to eight
+// times. Along the FOPID's tail the secant carries kp's rise with kd, so one search walks where
+// one-variable steps would each have to be repaired from scratch.
 //
 // Bisection: a share `bisect_share` of each round's evaluations (also taken from its children) goes
 // to bisections between the children a one-variable step or a boundary mutation made infeasible

@@ -302,17 +302,18 @@ TEST(CliTune, DefaultPresetAndPaperPreset) {
   EXPECT_EQ(ja["config"]["refinement"]["rounds"], 17);
   EXPECT_EQ(ja["config"]["corners"], true);
   EXPECT_DOUBLE_EQ(ja["config"]["cr"].get<double>(), 0.2);
-  // The repair's line searches spend at most 0.4 of each round's 40 evaluations, the rest are children.
+  // The repair's line searches spend at most 0.6 of each round's 40 evaluations, the rest are children.
   EXPECT_LE(ja["evaluations"].get<int>(), 40 + 10 * 34 + 17 * 40);
-  EXPECT_GE(ja["evaluations"].get<int>(), 40 + 10 * 34 + 17 * 24);
+  EXPECT_GE(ja["evaluations"].get<int>(), 40 + 10 * 34 + 17 * 16);
   EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["gap_share"].get<double>(), 0.6);
-  EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["repair_share"].get<double>(), 0.4);
+  EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["repair_share"].get<double>(), 0.6);
   EXPECT_DOUBLE_EQ(jp["config"]["refinement"]["gap_share"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(jp["config"]["refinement"]["repair_share"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["bisect_share"].get<double>(), 0.0);  // the FOPID's
   EXPECT_EQ(ja["hypervolume"]["per_generation"].size(), 11u + 17u);
   EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["extension_share"].get<double>(), 0.5);
-  EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["relative_share"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["relative_share"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(jp["config"]["refinement"]["relative_share"].get<double>(), 0.0);
   EXPECT_EQ(ja["config"]["operators"], "gamultiobj");
   EXPECT_EQ(jp["config"]["archive_size"], 0);
   EXPECT_EQ(jp["config"]["refinement"]["rounds"], 0);

@@ -281,6 +281,66 @@ TEST(FrontRefinement, RepairWalksStepsThatLeaveAThinBandBackOntoIt) {
   EXPECT_GT(repaired.feasible, 3u * plain.feasible) << plain.feasible << " without repair";
 }
 
+namespace {
+
+// The band of Band, recording every point it evaluates in order: a round evaluates its children
+// first, as one batch, then the repair's probes.
+class RecordedBand final : public Problem {
+ public:
+  std::size_t dimension() const override { return 2; }
+  std::size_t objective_count() const override { return 2; }
+  const std::vector<double>& lower_bounds() const override { return lo_; }
+  const std::vector<double>& upper_bounds() const override { return hi_; }
+  double evaluate(std::span<const double> x, std::span<double> f) const override {
+    f[0] = x[0];
+    f[1] = 10.0 - x[0];
+    const double off = std::fabs(x[1] - x[0]) - 0.05;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    seen.emplace_back(x.begin(), x.end());
+    return off > 0.0 ? 3.0 + off : 0.0;
+  }
+  mutable std::vector<std::vector<double>> seen;
+
+ private:
+  std::vector<double> lo_{0, 0}, hi_{10, 10};
+  mutable std::mutex mutex_;
+};
+
+}  // namespace
+
+// Every point of the band is on the front, so every repaired point is admitted and its search
+// continues along the band: one round, from one member at (5, 5), reaches points of the band
+// more than twice as far from it as the longest step any child of that round took (each child
+// moves one variable once; a repair without continuation stays within that step in x0).
+TEST(FrontRefinement, RepairContinuesAlongTheBandItFound) {
+  const RecordedBand band;
+  Population start(1, 2, 2);
+  start.x(0)[0] = start.x(0)[1] = 5.0;
+  start.f(0)[0] = start.f(0)[1] = 5.0;
+  start.violation(0) = 0.0;
+  ParetoArchive archive(1000, 2, 2);
+  archive.offer(start);
+  auto rng = make_random_source("prng", 5);
+  ThreadPool pool(1);
+  FrontRefinementOptions o;
+  o.rounds = 1;
+  o.children_per_round = 200;
+  o.ends_share = 0.0;
+  o.boundary_probability = 0.0;
+  o.repair_share = 0.75;  // 50 children, 150 evaluations of repair
+  refine_front(band, archive, o, *rng, pool);
+  ASSERT_GT(band.seen.size(), 50u);
+  double longest_step = 0.0, farthest = 0.0;
+  for (std::size_t k = 0; k < 50; ++k) {  // the children: one variable moved from (5, 5)
+    longest_step = std::max({longest_step, std::fabs(band.seen[k][0] - 5.0), std::fabs(band.seen[k][1] - 5.0)});
+  }
+  const Population& m = archive.members();
+  ASSERT_GT(m.size(), 5u);
+  for (std::size_t i = 0; i < m.size(); ++i) farthest = std::max(farthest, std::fabs(m.x(i)[0] - 5.0));
+  EXPECT_GT(longest_step, 0.0);
+  EXPECT_GT(farthest, 2.0 * longest_step) << farthest << " against a child's step of " << longest_step;
+}
+
 // A front with one wide gap, between (2, 8) and (10, 0): its rectangle holds 64 of the 66 units of
 // area between neighbours, so nearly every gap child is a step from one of its two edges.
 TEST(FrontRefinement, GapChildrenStepFromTheEdgesOfTheWidestGap) {

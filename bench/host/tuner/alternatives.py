@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""The default preset against single changes to it: worst and median hypervolume over seeds, as a
+share of the best known front of each problem, for the settings host/tune/README.md lists as
+measured and not adopted.
+
+The problems, the runs and the hypervolume are seed_table.py's (same directory); the best known
+fronts come from a seed table's JSON (seed_table.py --out DIR writes DIR/seed_table.json), so both
+tables divide by the same figure. Each row is `tune` with the default preset plus the listed flags,
+every other flag left to the preset (the evaluation count is the preset's unless a row changes
+--pop, --gen or --refine, as the row says).
+
+Usage: alternatives.py --tune build/release/bin/fopid-tune --seed-table DIR/seed_table.json --out DIR2
+                       [--seeds 10] [--threads 2]
+Writes DIR2/alternatives.md; runs live under DIR2/runs (a run already there is reused).
+"""
+import argparse
+import json
+import os
+import statistics
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import seed_table  # noqa: E402
+
+FOPID = "FOPID"
+PID = "PID"
+DEPLOYED = "FOPID deployed (float32, 1 ms, noise cap 1000)"
+
+# (problem, flags): single changes to the default preset.
+ALTERNATIVES = [
+    (FOPID, []),
+    (FOPID, ["--refine-repair", "0.4"]),
+    (FOPID, ["--refine-repair", "0.8"]),
+    (FOPID, ["--refine-gaps", "0.3"]),
+    (FOPID, ["--refine-gaps", "0.9"]),
+    (FOPID, ["--refine-ends", "0.3"]),
+    (FOPID, ["--refine-ends", "0.7"]),
+    (FOPID, ["--refine-bisect", "0.2"]),
+    (FOPID, ["--refine-relative", "0"]),
+    (FOPID, ["--refine-relative", "0.3"]),
+    (FOPID, ["--refine-sigma", "0.2,0.002"]),
+    (FOPID, ["--gen", "100", "--refine", "47"]),
+    (FOPID, ["--refine", "38"]),
+    (FOPID, ["--pop", "100", "--gen", "258", "--refine", "34"]),
+    (FOPID, ["--pop", "300", "--gen", "84", "--refine", "11"]),
+    (FOPID, ["--restarts", "2", "--gen", "64"]),
+    (FOPID, ["--operators", "canonical", "--gen", "110"]),
+    (FOPID, ["--pareto-fraction", "0.5"]),
+    (FOPID, ["--rng", "prng"]),
+    (PID, []),
+    (PID, ["--refine-bisect", "0"]),
+    (PID, ["--refine-bisect", "0.4"]),
+    (PID, ["--refine-repair", "0.4"]),
+    (PID, ["--refine-gaps", "0.9", "--refine-ends", "0.3"]),
+    (PID, ["--refine", "38"]),
+    (DEPLOYED, []),
+    (DEPLOYED, ["--refine-bisect", "0.2"]),
+    (DEPLOYED, ["--refine-repair", "0.4"]),
+    (DEPLOYED, ["--refine-gaps", "0.6"]),
+    (DEPLOYED, ["--refine-relative", "0.5"]),
+    (DEPLOYED, ["--refine-ends", "0.1", "--refine-bisect", "0.4"]),
+    (DEPLOYED, ["--refine", "39"]),
+    (DEPLOYED, ["--operators", "gamultiobj", "--gen", "130"]),
+]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--tune", required=True)
+    ap.add_argument("--seed-table", required=True, help="seed_table.json of a seed_table.py run")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--seeds", type=int, default=10)
+    ap.add_argument("--threads", type=int, default=2)
+    a = ap.parse_args()
+    with open(a.seed_table) as f:
+        best = {p: r["best_known"] for p, r in json.load(f).items()}
+    os.makedirs(os.path.join(a.out, "runs"), exist_ok=True)
+    md = [f"| problem | flags added to the defaults | worst of seeds 1..{a.seeds} | median |", "|---|---|---|---|"]
+    for problem, flags in ALTERNATIVES:
+        tag = "".join(c for c in problem.split(" (")[0] if c.isalnum()) + "_" + \
+              ("".join(c for c in "".join(flags) if c.isalnum() or c == ".") or "defaults")
+        shares = []
+        for seed in range(1, a.seeds + 1):
+            front = seed_table.run(a.tune, os.path.join(a.out, "runs", f"{tag}_{seed}"),
+                                   seed_table.PROBLEMS[problem] + flags + ["--seed", str(seed)], a.threads)
+            shares.append(100 * seed_table.hypervolume(front) / best[problem])
+        label = f"`{' '.join(flags)}`" if flags else "(defaults)"
+        md.append(f"| {problem.split(' (')[0]} | {label} | {min(shares):.1f} % | {statistics.median(shares):.1f} % |")
+        print(md[-1], file=sys.stderr, flush=True)
+    with open(os.path.join(a.out, "alternatives.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+    print("\n".join(md))
+
+
+if __name__ == "__main__":
+    main()
