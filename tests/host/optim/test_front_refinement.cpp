@@ -233,9 +233,11 @@ class Band final : public Problem {
     const std::lock_guard<std::mutex> lock(mutex_);
     ++evaluations;
     if (v == 0.0) ++feasible;
+    seen.emplace_back(x.begin(), x.end());
     return v;
   }
   mutable std::size_t evaluations = 0, feasible = 0;
+  mutable std::vector<std::vector<double>> seen;  // in evaluation order (in order on one thread)
 
  private:
   std::vector<double> lo_{0, 0}, hi_{10, 10};
@@ -246,14 +248,20 @@ struct BandOutcome {
   std::size_t evaluations_returned, evaluations, feasible;
 };
 
-BandOutcome refine_band(double repair_share) {
-  const Band band;
+// An archive holding the one band point (5, 5).
+ParetoArchive band_centre() {
   Population start(1, 2, 2);
   start.x(0)[0] = start.x(0)[1] = 5.0;
   start.f(0)[0] = start.f(0)[1] = 5.0;
   start.violation(0) = 0.0;
   ParetoArchive archive(1000, 2, 2);
   archive.offer(start);
+  return archive;
+}
+
+BandOutcome refine_band(double repair_share) {
+  const Band band;
+  ParetoArchive archive = band_centre();
   auto rng = make_random_source("prng", 5);
   ThreadPool pool(2);
   FrontRefinementOptions o;
@@ -281,45 +289,14 @@ TEST(FrontRefinement, RepairWalksStepsThatLeaveAThinBandBackOntoIt) {
   EXPECT_GT(repaired.feasible, 3u * plain.feasible) << plain.feasible << " without repair";
 }
 
-namespace {
-
-// The band of Band, recording every point it evaluates in order: a round evaluates its children
-// first, as one batch, then the repair's probes.
-class RecordedBand final : public Problem {
- public:
-  std::size_t dimension() const override { return 2; }
-  std::size_t objective_count() const override { return 2; }
-  const std::vector<double>& lower_bounds() const override { return lo_; }
-  const std::vector<double>& upper_bounds() const override { return hi_; }
-  double evaluate(std::span<const double> x, std::span<double> f) const override {
-    f[0] = x[0];
-    f[1] = 10.0 - x[0];
-    const double off = std::fabs(x[1] - x[0]) - 0.05;
-    const std::lock_guard<std::mutex> lock(mutex_);
-    seen.emplace_back(x.begin(), x.end());
-    return off > 0.0 ? 3.0 + off : 0.0;
-  }
-  mutable std::vector<std::vector<double>> seen;
-
- private:
-  std::vector<double> lo_{0, 0}, hi_{10, 10};
-  mutable std::mutex mutex_;
-};
-
-}  // namespace
-
 // Every point of the band is on the front, so every repaired point is admitted and its search
-// continues along the band: one round, from one member at (5, 5), reaches points of the band
-// more than twice as far from it as the longest step any child of that round took (each child
-// moves one variable once; a repair without continuation stays within that step in x0).
+// continues along the band: one round on one thread (the children come first, as one batch), from
+// one member at (5, 5), reaches points of the band more than twice as far from it as the longest
+// step any child of that round took (each child moves one variable once; a repair without
+// continuation stays within that step in x0).
 TEST(FrontRefinement, RepairContinuesAlongTheBandItFound) {
-  const RecordedBand band;
-  Population start(1, 2, 2);
-  start.x(0)[0] = start.x(0)[1] = 5.0;
-  start.f(0)[0] = start.f(0)[1] = 5.0;
-  start.violation(0) = 0.0;
-  ParetoArchive archive(1000, 2, 2);
-  archive.offer(start);
+  const Band band;
+  ParetoArchive archive = band_centre();
   auto rng = make_random_source("prng", 5);
   ThreadPool pool(1);
   FrontRefinementOptions o;
