@@ -106,19 +106,20 @@ Gaps front_gaps(const Population& front) {
   return g;
 }
 
-// Line searches from the children a one-variable step made infeasible, along one other variable
-// each (drawn at random). The feasible set passes through the parent, so the search starts with
-// the child's own step, as a fraction of the range, in a random direction; a step is accepted when
-// it lowers the violation and is then doubled; a failure reverses it (the first time at the same
-// size, then halved); at most kRepairSteps steps. A search that ends on a feasible point the
+// Line searches from the children an additive one-variable step (step_fraction > 0) made
+// infeasible, along one other variable each (drawn at random). The feasible set passes through
+// the parent, so the search starts with the child's own step, as a fraction of the range, in a
+// random direction; a step is accepted when it lowers the violation and is then doubled; a
+// failure reverses it (the first time at the same size, then halved); at most kRepairSteps
+// steps. A search that ends on a feasible point the
 // archive admits continues along the sheet it found: the next point is predicted along the secant
 // from the previous point on the sheet (the parent first) and, when infeasible, corrected by a
 // new line search along the same variable, at most kContinuations times. All searches together
 // one batch at a time, until `budget` evaluations are spent. Every point is offered to the
 // archive. Returns the evaluations spent.
 std::size_t repair_children(const Problem& problem, ParetoArchive& archive, const Population& children,
-                            const std::vector<std::size_t>& stepped, const std::vector<double>& step_fraction,
-                            const std::vector<double>& moved_from,
+                            const std::vector<std::size_t>& moved, const std::vector<double>& moved_from,
+                            const std::vector<double>& step_fraction,
                             std::size_t budget, RandomSource& rng, ThreadPool& pool) {
   constexpr std::size_t kRepairSteps = 6;
   constexpr std::size_t kContinuations = 8;
@@ -140,8 +141,8 @@ std::size_t repair_children(const Problem& problem, ParetoArchive& archive, cons
   std::vector<Search> active;
   for (std::size_t i = 0; i < children.size() && active.size() < budget && dim > 1; ++i) {
     const double v = children.violation(i);
-    if (stepped[i] >= dim || !(step_fraction[i] > 0.0) || !(v > 0.0) || !std::isfinite(v)) continue;
-    const std::size_t k = (stepped[i] + 1 + rng.index(dim - 1)) % dim;
+    if (moved[i] >= dim || !(step_fraction[i] > 0.0) || !(v > 0.0) || !std::isfinite(v)) continue;
+    const std::size_t k = (moved[i] + 1 + rng.index(dim - 1)) % dim;
     const double h = step_fraction[i] * (hi[k] - lo[k]) * (rng.uniform() < 0.5 ? -1.0 : 1.0);
     const auto x = children.x(i);
     Search sr;
@@ -150,7 +151,7 @@ std::size_t repair_children(const Problem& problem, ParetoArchive& archive, cons
     sr.variable = k;
     sr.step = sr.first_step = h;
     sr.on_sheet = sr.x;
-    sr.on_sheet[stepped[i]] = moved_from[i];
+    sr.on_sheet[moved[i]] = moved_from[i];
     active.push_back(std::move(sr));
   }
   std::size_t spent = 0;
@@ -278,10 +279,9 @@ std::size_t refine_front(const Problem& problem, ParetoArchive& archive, const F
   const std::size_t n_children =
       o.children_per_round - std::min(repair_budget + bisect_budget, o.children_per_round - 1);
   Population children(n_children, dim, problem.objective_count());
-  std::vector<std::size_t> stepped(n_children, dim);  // the variable a child's one-variable step moved
-  std::vector<double> step_fraction(n_children, 0.0);  // and by how much, as a fraction of its range
   std::vector<std::size_t> moved(n_children, dim);  // the variable a step or a boundary mutation moved
   std::vector<double> moved_from(n_children, 0.0);  // and the parent's value of it
+  std::vector<double> step_fraction(n_children, 0.0);  // an additive step's size, as a fraction of its range
   std::size_t evaluations = 0;
   for (std::size_t r = 0; r < o.rounds; ++r) {
     const Population& front = archive.members();
@@ -310,8 +310,8 @@ std::size_t refine_front(const Problem& problem, ParetoArchive& archive, const F
       }
       const auto parent = front.x(p);
       auto x = children.x(k);
-      stepped[k] = dim;
       moved[k] = dim;
+      step_fraction[k] = 0.0;
       if (k < n_ends && o.extension_share > 0.0 && rng.uniform() < o.extension_share && !near[k % nobj].empty()) {
         const auto other = front.x(near[k % nobj][rng.index(near[k % nobj].size())]);
         const double reach = 2.0 * (1.0 - rng.uniform());
@@ -334,13 +334,12 @@ std::size_t refine_front(const Problem& problem, ParetoArchive& archive, const F
         x[j] = std::clamp(parent[j] * std::exp(10.0 * step / (hi[j] - lo[j])), lo[j], hi[j]);
       } else {
         x[j] = std::clamp(parent[j] + step, lo[j], hi[j]);
-        stepped[k] = j;
         step_fraction[k] = std::fabs(x[j] - parent[j]) / (hi[j] - lo[j]);
       }
     }
     evaluate_batch(problem, children, 0, children.size(), pool);
     offer_resolving(problem, archive, children, pool);
-    const std::size_t repaired = repair_budget > 0 ? repair_children(problem, archive, children, stepped, step_fraction, moved_from,
+    const std::size_t repaired = repair_budget > 0 ? repair_children(problem, archive, children, moved, moved_from, step_fraction,
                                                                       repair_budget, rng, pool)
                                                    : 0;
     const std::size_t bisected = bisect_budget > 0 ? bisect_children(problem, archive, children, moved, moved_from,

@@ -418,7 +418,7 @@ TEST(FrontRefinement, BisectionTurnsStepsThatOvershootAFeasibilityEdgeIntoPoints
   EXPECT_EQ(plain.evaluations, 500u);
   EXPECT_LE(bisected.evaluations, 500u);
   EXPECT_GE(bisected.evaluations, 5u * 70u);
-  EXPECT_GE(plain.distance, 0.0);
-  EXPECT_GE(bisected.distance, 0.0);
+  // Plain steps do approach the edge from 5 (the comparison is not with a run that stood still).
+  EXPECT_LT(plain.distance, 0.1 * (kEdge - 5.0));
   EXPECT_LT(bisected.distance, 0.01 * plain.distance) << plain.distance << " without bisection";
 }
