@@ -21,6 +21,7 @@ std::string flag_of(const std::string& field) {
       {"gamultiobj.elite_count", "--elite"},
       {"gamultiobj.crossover_fraction", "--cr"},
       {"gamultiobj.pareto_fraction", "--pareto-fraction"},
+      {"log_share", "--log-init"},
       {"refinement.rounds", "--refine"},
       {"refinement.sigma_start", "--refine-sigma"},
       {"refinement.sigma_end", "--refine-sigma"},

@@ -113,6 +113,11 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
     cmd.add_flag("--corners,!--no-corners", a.corners,
                  "start from the box corners (2^n of them, at most a quarter of --pop) plus uniform draws; "
                  "on in the default preset, off in --preset paper");
+    cmd.add_option("--log-init", a.log_init,
+                   "share of the initial population (after the corners) whose gains kp, ki, kd are drawn "
+                   "log-uniformly over the top 3 decades of their range instead of uniformly; default preset 0.5 for "
+                   "the FOPID without --approx discrete, else 0")
+        ->capture_default_str();
     cmd.add_option("--objectives", a.objectives,
                    "wgc,pm: maximise the gain crossover and the phase margin; wgc,pm,noise: also minimise the "
                    "deployed controller's measurement-noise gain (needs --approx discrete); pareto.csv then holds "
@@ -188,6 +193,12 @@ void apply_tune_preset(const CLI::App& cmd, TuneArgs& a) {
     if (cmd.count("--refine-repair") == 0 && a.controller == "fopid") a.refine_repair = 0.6;
     if (cmd.count("--refine-relative") == 0 && a.controller == "fopid") a.refine_relative = 0.5;
     if (cmd.count("--refine-bisect") == 0 && a.controller == "pid") a.refine_bisect = 0.2;
+    // The ideal FOPID front's low-crossover end (below about 15 rad/s) lies at mu = 2 and kd of a
+    // few hundredths with kp and ki near 0, a corner of the box that uniform draws leave empty:
+    // seeds that did not walk there held a branch at mu < 2 instead. Half the initial
+    // population drawn log-uniform in the gains starts every seed there (seed table in
+    // host/tune/README.md). The deployed and PID fronts lost by it.
+    if (cmd.count("--log-init") == 0 && a.controller == "fopid") a.log_init = 0.5;
   }
   if (cmd.count("--corners") == 0 && cmd.count("--no-corners") == 0) a.corners = true;
   if (cmd.count("--archive") == 0) a.archive = 200;
@@ -220,6 +231,7 @@ tune::TuneConfig config_from_args(const TuneArgs& a, const std::string& rng, dou
   c.refinement.rounds = a.refine;
   c.restarts = a.restarts;
   c.nsga2.corners = a.corners;
+  c.nsga2.log_share = a.log_init;
   c.objectives = tune::objective_set_from_string(a.objectives);
   c.refinement.children_per_round = a.pop;
   c.refinement.extension_share = a.refine_extend;

@@ -34,6 +34,7 @@ struct TuneArgs {
   std::size_t refine = 0;
   std::size_t restarts = 1;
   bool corners = false;
+  double log_init = 0.0;
   std::string refine_sigma = "0.05,0.002";
   double refine_extend = 0.0;
   double refine_ends = 0.5;

@@ -29,6 +29,12 @@ void validate(const Nsga2Options& o) {
   if (c.mutation_probability > 1.0 || std::isnan(c.mutation_probability)) {
     fail("canonical.mutation_probability", "mutation probability must be <= 1");
   }
+  if (!(o.log_share >= 0.0 && o.log_share <= 1.0)) {
+    fail("log_share", "`log_share` must be in [0, 1] (got " + number_text(o.log_share) + ")");
+  }
+  if (!(o.log_decades > 0.0 && o.log_decades <= 300.0)) {
+    fail("log_decades", "`log_decades` must be in (0, 300] (got " + number_text(o.log_decades) + ")");
+  }
   const auto& g = o.gamultiobj;
   if (o.operators == OperatorSet::gamultiobj && g.elite_count >= o.population) {
     fail("gamultiobj.elite_count", "`gamultiobj.elite_count` (" + std::to_string(g.elite_count) +
@@ -57,6 +63,12 @@ Nsga2Result run_nsga2(const Problem& problem, const Nsga2Options& options, Rando
   const auto& hi = problem.upper_bounds();
   validate_bounds(lo, hi);
   if (lo.size() != problem.dimension()) throw std::invalid_argument("bounds do not match dimension");
+  for (const std::size_t j : options.log_variables) {
+    if (j >= problem.dimension()) {
+      throw hosted::InputError("log_variables", "`log_variables` lists variable " + std::to_string(j) + " of a " +
+                                                    std::to_string(problem.dimension()) + "-variable problem");
+    }
+  }
 
   const std::size_t n = options.population;
   const std::size_t dim = problem.dimension();
@@ -69,12 +81,25 @@ Nsga2Result run_nsga2(const Problem& problem, const Nsga2Options& options, Rando
   if (options.corners) {
     n_corners = dim < 20 ? std::min(std::size_t{1} << dim, n / 4) : n / 4;
   }
+  const auto n_log = static_cast<std::size_t>(std::lround(options.log_share * static_cast<double>(n - n_corners)));
+  std::vector<char> log_drawn(dim, 0);
+  for (const std::size_t j : options.log_variables) log_drawn[j] = hi[j] > 0.0 ? 1 : 0;
   for (std::size_t i = 0; i < n; ++i) {
     auto x = parents.x(i);
     if (i < n_corners) {
       for (std::size_t j = 0; j < dim; ++j) x[j] = ((i >> j) & 1U) != 0 ? hi[j] : lo[j];
-    } else {
-      for (std::size_t j = 0; j < dim; ++j) x[j] = lo[j] + rng.uniform() * (hi[j] - lo[j]);
+      continue;
+    }
+    const bool log_individual = i - n_corners < n_log;
+    for (std::size_t j = 0; j < dim; ++j) {
+      const double u = rng.uniform();
+      if (log_individual && log_drawn[j] != 0) {
+        // u counts decades down from the upper bound.
+        const double floor = std::max(lo[j], hi[j] * std::pow(10.0, -options.log_decades));
+        x[j] = floor > 0.0 ? std::max(floor, hi[j] * std::pow(floor / hi[j], u)) : lo[j] + u * (hi[j] - lo[j]);
+      } else {
+        x[j] = lo[j] + u * (hi[j] - lo[j]);
+      }
     }
   }
   evaluate_batch(problem, parents, 0, n, pool);

@@ -4,6 +4,7 @@
 // evaluation is spread over the pool, so a run depends on (problem, options, random source) only.
 #include <cstddef>
 #include <functional>
+#include <vector>
 
 #include "host/optim/nondominated_sort.hpp"
 #include "host/optim/operators.hpp"
@@ -25,6 +26,15 @@ struct Nsga2Options {
   // draws: fronts of box-bounded problems often end on the bounds, and a uniform start reaches
   // them only by chance.
   bool corners = false;
+  // A share `log_share` of the other initial individuals draw each variable listed in
+  // `log_variables` log-uniformly over [max(lower, upper 10^-log_decades), upper] instead of
+  // uniformly over the box (a variable whose upper bound is not positive stays uniform). Gains are
+  // scale parameters: a uniform draw over [0, 10] puts 99 % of them above 0.1, so a front that
+  // lives at gains of a few hundredths (the ideal FOPID's low-crossover end, kd about 0.05 at
+  // mu = 2) is reached only if the generations happen to walk there.
+  double log_share = 0.0;
+  std::vector<std::size_t> log_variables;
+  double log_decades = 3.0;
 };
 
 // Throws hosted::InputError naming the field (population, generations, gamultiobj.elite_count,

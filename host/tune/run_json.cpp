@@ -37,6 +37,7 @@ nlohmann::json run_json(const TuneConfig& c, const TuneResult& r) {
       {"objectives", to_string(c.objectives)},
       {"archive_size", c.archive_size},
       {"corners", o.corners},
+      {"log_init", {{"share", o.log_share}, {"decades", o.log_decades}}},
       {"restarts", c.restarts},
       {"refinement",
        {{"rounds", c.refinement.rounds},

@@ -147,6 +147,9 @@ TEST(CliTune, BadInputExitsTwoAndLeavesDirUntouched) {
       {"tune --refine-repair 0.5 --refine-bisect 0.5 --out " + d.string(), "--refine-bisect"},
       {"tune --refine-repair 1 --out " + d.string(), "--refine-repair"},
       {"tune --refine-gaps 1.5 --out " + d.string(), "--refine-gaps"},
+      {"tune --log-init 1.5 --out " + d.string(), "--log-init"},
+      {"tune --log-init -1e300 --out " + d.string(), "--log-init"},
+      {"tune --log-init nan --out " + d.string(), "--log-init"},
       {"tune --objectives wgc,pm,noise --out " + d.string(), "--objectives wgc,pm,noise needs --approx discrete"},
       {"tune --approx discrete --objectives wgc,noise --out " + d.string(), "--objectives must be wgc,pm or wgc,pm,noise"},
       // Counts do not wrap or clamp, and a run that could not finish or fit is refused up front.
@@ -294,6 +297,7 @@ TEST(CliTune, DefaultPresetAndPaperPreset) {
   const auto jq = nlohmann::json::parse(slurp(d / "qa" / "run.json"));
   EXPECT_DOUBLE_EQ(jq["config"]["refinement"]["bisect_share"].get<double>(), 0.2);
   EXPECT_DOUBLE_EQ(jq["config"]["refinement"]["repair_share"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(jq["config"]["log_init"]["share"].get<double>(), 0.0);
   EXPECT_LE(jq["evaluations"].get<int>(), 40 + 10 * 34 + 17 * 40);
   EXPECT_GE(jq["evaluations"].get<int>(), 40 + 10 * 34 + 17 * 32);
   const auto ja = nlohmann::json::parse(slurp(d / "pa" / "run.json"));
@@ -301,6 +305,9 @@ TEST(CliTune, DefaultPresetAndPaperPreset) {
   EXPECT_EQ(ja["config"]["archive_size"], 200);
   EXPECT_EQ(ja["config"]["refinement"]["rounds"], 17);
   EXPECT_EQ(ja["config"]["corners"], true);
+  EXPECT_DOUBLE_EQ(ja["config"]["log_init"]["share"].get<double>(), 0.5);  // the ideal FOPID's
+  EXPECT_DOUBLE_EQ(ja["config"]["log_init"]["decades"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(jp["config"]["log_init"]["share"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(ja["config"]["cr"].get<double>(), 0.2);
   // The repair's line searches spend at most 0.6 of each round's 40 evaluations, the rest are children.
   EXPECT_LE(ja["evaluations"].get<int>(), 40 + 10 * 34 + 17 * 40);
@@ -333,6 +340,7 @@ TEST(CliTune, DefaultPresetAndPaperPreset) {
   const auto jd = nlohmann::json::parse(slurp(d / "da" / "run.json"));
   EXPECT_EQ(jd["config"]["operators"], "canonical");
   EXPECT_EQ(jd["config"]["gen"], 110);
+  EXPECT_DOUBLE_EQ(jd["config"]["log_init"]["share"].get<double>(), 0.0);
   EXPECT_EQ(jd["evaluations"], 20 + 110 * 20 + 17 * 20);
   EXPECT_EQ(nlohmann::json::parse(slurp(d / "dg" / "run.json"))["config"]["operators"], "gamultiobj");
   EXPECT_EQ(nlohmann::json::parse(slurp(d / "dp" / "run.json"))["config"]["operators"], "gamultiobj");

@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "common/hosted/input_error.hpp"
 #include "host/optim/box_problem.hpp"
 #include "host/optim/front.hpp"
 #include "host/optim/hypervolume.hpp"
@@ -33,6 +37,17 @@ class Reversed final : public BoxProblem {
   Reversed() : BoxProblem({1.0}, {0.0}, 2) {}
   double evaluate(std::span<const double>, std::span<double> f) const override {
     f[0] = f[1] = 0.0;
+    return 0.0;
+  }
+};
+
+// Every point feasible, objectives the two variables: only the initial draws matter.
+class Box10 final : public BoxProblem {
+ public:
+  Box10() : BoxProblem({0.0, 0.0}, {10.0, 10.0}, 2) {}
+  double evaluate(std::span<const double> x, std::span<double> f) const override {
+    f[0] = x[0];
+    f[1] = x[1];
     return 0.0;
   }
 };
@@ -145,4 +160,76 @@ TEST(Nsga2, BadOptionsAreRejected) {
   EXPECT_NO_THROW(run(zdt1, o, "prng", 1, 1));
   Reversed rev;
   EXPECT_THROW(run(rev, o, "prng", 1, 1), std::invalid_argument);
+}
+
+// log_share: the first share of the individuals after the corners draw the listed variables
+// log-uniformly over [upper 10^-D, upper]. For D = 3 on [0, 10] that is [0.01, 10], each decade
+// holding a third of them, where a uniform draw puts 1 % below 0.1; the other variable and the
+// other individuals stay uniform (0.99 above 0.1, 0.9 above 1).
+TEST(Nsga2, LogShareDrawsTheListedVariablesLogUniformly) {
+  Box10 box;
+  Nsga2Options o;
+  o.population = 1200;
+  o.generations = 1;
+  o.corners = true;  // 4 corners first, then 598 log draws, then 598 uniform
+  o.log_share = 0.5;
+  o.log_variables = {0};
+  auto rng = make_random_source("prng", 3);
+  ThreadPool pool(2);
+  std::vector<std::vector<double>> initial;
+  run_nsga2(box, o, *rng, pool, [&](const GenerationInfo& g) {
+    if (g.generation != 0) return;
+    for (std::size_t i = 0; i < g.evaluated.size(); ++i) initial.push_back({g.evaluated.x(i)[0], g.evaluated.x(i)[1]});
+  });
+  ASSERT_EQ(initial.size(), 1200u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_TRUE(initial[i][0] == 0.0 || initial[i][0] == 10.0);
+  }
+  std::array<int, 3> decade{};  // log draws of x0 in [0.01, 0.1), [0.1, 1), [1, 10]
+  int log_x1_below_1 = 0, uniform_x0_below_1 = 0;
+  for (std::size_t i = 4; i < 602; ++i) {
+    ASSERT_GE(initial[i][0], 0.01);
+    ASSERT_LE(initial[i][0], 10.0);
+    ++decade[initial[i][0] < 0.1 ? 0 : initial[i][0] < 1.0 ? 1 : 2];
+    log_x1_below_1 += initial[i][1] < 1.0 ? 1 : 0;
+  }
+  for (std::size_t i = 602; i < 1200; ++i) uniform_x0_below_1 += initial[i][0] < 1.0 ? 1 : 0;
+  // 598 draws: a third is 199 with a standard deviation of 11.5; a tenth is 60 with 7.3.
+  for (const int n : decade) {
+    EXPECT_GT(n, 199 - 46);
+    EXPECT_LT(n, 199 + 46);
+  }
+  EXPECT_GT(log_x1_below_1, 60 - 30);
+  EXPECT_LT(log_x1_below_1, 60 + 30);
+  EXPECT_GT(uniform_x0_below_1, 60 - 30);
+  EXPECT_LT(uniform_x0_below_1, 60 + 30);
+}
+
+TEST(Nsga2, BadLogDrawOptionsNameTheirField) {
+  Box10 box;
+  const auto field_of = [&](const Nsga2Options& o) {
+    try {
+      run(box, o, "prng", 1, 1);
+    } catch (const fopid::hosted::InputError& e) {
+      return e.field();
+    }
+    return std::string("(accepted)");
+  };
+  Nsga2Options o;
+  o.population = 8;
+  o.generations = 1;
+  o.log_variables = {1};
+  for (const double share : {-0.1, 1.5, std::nan("")}) {
+    o.log_share = share;
+    EXPECT_EQ(field_of(o), "log_share") << share;
+  }
+  o.log_share = 1.0;
+  for (const double decades : {0.0, -1.0, 301.0, std::nan(""), HUGE_VAL}) {
+    o.log_decades = decades;
+    EXPECT_EQ(field_of(o), "log_decades") << decades;
+  }
+  o.log_decades = 300.0;
+  EXPECT_EQ(field_of(o), "(accepted)");
+  o.log_variables = {2};
+  EXPECT_EQ(field_of(o), "log_variables");
 }
