@@ -97,11 +97,11 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
   add_profile_options(&cmd, a.profile);
   if (!study) {
     cmd.add_option("--preset", a.preset,
-                   "default: gamultiobj with Cr 0.2 and 130 generations (with --approx discrete and no --step-test: "
-                   "canonical, 110 generations), then 17 rounds of front refinement (--refine, --refine-extend 0.5; without --approx "
-                   "discrete also --refine-gaps 0.6, and --refine-repair 0.6 with --refine-relative 0.5 for the FOPID, --refine-bisect 0.2 for "
-                   "the PID), corner start, "
-                   "archive of 200 (about the paper's evaluation count); "
+                   "default: gamultiobj with Cr 0.2 and 130 generations then 38 rounds of front refinement (with "
+                   "--approx discrete and no --step-test: canonical, 110 generations, 39 rounds, --refine-ends 0.1 "
+                   "--refine-bisect 0.6), --refine-extend 0.5; without --approx discrete also --refine-gaps 0.6, and "
+                   "--refine-repair 0.6, --refine-relative 0.5 and --log-init 0.5 for the FOPID, --refine-bisect 0.2 "
+                   "for the PID; corner start, archive of 200: at most the paper's 200 x 150 evaluations; "
                    "paper: the paper's configuration (Cr 0.8, 150 generations, no refinement, the final "
                    "population's front). Options given explicitly override either")
         ->check(CLI::IsMember({"default", "paper"}))
@@ -130,14 +130,14 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
                    "rounds of front refinement after the generations: --pop children per round, each a Gaussian "
                    "step in one variable of an archive member (half of them from the front's two ends; with "
                    "probability 0.1 the variable is set to the bound it steps towards), offered back to the "
-                   "archive; default preset 17, --preset paper 0");
+                   "archive; default preset 38 (39 with --approx discrete and no --step-test), --preset paper 0");
     cmd.add_option("--refine-extend", a.refine_extend,
                    "share of the refinement children of the front's ends that extrapolate beyond the end along "
                    "the front (x_end + t (x_end - x_near), t in (0, 2], x_near one of the 3 members nearest the end) "
                    "instead of stepping in one variable; default preset 0.5, --preset paper 0");
     cmd.add_option("--refine-ends", a.refine_ends,
                    "share of each refinement round's children whose parent is one of the front's ends (the member "
-                   "best in each objective, in turn)")
+                   "best in each objective, in turn); default preset 0.1 with --approx discrete and no --step-test")
         ->capture_default_str();
     cmd.add_option("--refine-relative", a.refine_relative,
                    "share of the refinement's one-variable steps taken relative to the variable's value "
@@ -156,7 +156,8 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
     cmd.add_option("--refine-bisect", a.refine_bisect,
                    "share of each refinement round's evaluations spent on bisections between the children a "
                    "one-variable step made infeasible and their parents, along that variable, towards the "
-                   "feasible set's edge; default preset 0.2 for the PID without --approx discrete, else 0")
+                   "feasible set's edge; default preset 0.2 for the PID without --approx discrete, 0.6 with --approx "
+                   "discrete and no --step-test, else 0")
         ->capture_default_str();
     cmd.add_option("--refine-sigma", a.refine_sigma,
                    "START,END: perturbation standard deviation as a fraction of each variable's range, "
@@ -179,7 +180,9 @@ void apply_tune_preset(const CLI::App& cmd, TuneArgs& a) {
   if (deployed) a.operators = "canonical";
   if (cmd.count("--cr") == 0) a.cr = "0.2";
   if (cmd.count("--gen") == 0) a.gen = deployed ? 110 : 130;
-  if (cmd.count("--refine") == 0) a.refine = 17;
+  // The rounds fill the paper's budget of 200 x 150 = 30 000 evaluations: 200 + 130 x 170 +
+  // 38 x 200 = 29 900 with gamultiobj (elite 30), 200 + 110 x 200 + 39 x 200 = 30 000 with SBX.
+  if (cmd.count("--refine") == 0) a.refine = deployed ? 39 : 38;
   if (cmd.count("--refine-extend") == 0) a.refine_extend = 0.5;
   // The ideal FOPID front's tail (mu = 2, wgc rising with kd) is a thin feasible sheet sparsely
   // held: children from the edges of its gaps, and line searches back onto the sheet from the
@@ -187,7 +190,14 @@ void apply_tune_preset(const CLI::App& cmd, TuneArgs& a) {
   // lies at kd of a few hundredths, where relative steps stay fine. The ideal PID front has no
   // such sheet; one of its branches starts at a feasibility edge (kp = ki = 0, kd just giving the
   // loop a crossover) that bisection from the steps overshooting it reaches. On the deployed problem
-  // none of the three raised the worst seed, so it keeps the plain refinement.
+  // gaps, repair and relative steps did not raise the worst seed; its front runs along edges (the
+  // noise cap, the stability edge where the gain margin goes to 0), which bisection reaches, and
+  // its ends hold little of its area (PM near 0 at 38 rad/s, wgc near 0 at 180 deg), so it gives
+  // them a tenth of the children and bisects with 0.6 of each round.
+  if (deployed) {
+    if (cmd.count("--refine-ends") == 0) a.refine_ends = 0.1;
+    if (cmd.count("--refine-bisect") == 0) a.refine_bisect = 0.6;
+  }
   if (a.approx != "discrete") {
     if (cmd.count("--refine-gaps") == 0) a.refine_gaps = 0.6;
     if (cmd.count("--refine-repair") == 0 && a.controller == "fopid") a.refine_repair = 0.6;
@@ -197,7 +207,7 @@ void apply_tune_preset(const CLI::App& cmd, TuneArgs& a) {
     // few hundredths with kp and ki near 0, a corner of the box that uniform draws leave empty:
     // seeds that did not walk there held a branch at mu < 2 instead. Half the initial
     // population drawn log-uniform in the gains starts every seed there (seed table in
-    // host/tune/README.md). The deployed and PID fronts lost by it.
+    // host/tune/README.md). On the deployed and PID problems the worst seed was lower with it.
     if (cmd.count("--log-init") == 0 && a.controller == "fopid") a.log_init = 0.5;
   }
   if (cmd.count("--corners") == 0 && cmd.count("--no-corners") == 0) a.corners = true;

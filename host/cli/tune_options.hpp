@@ -52,7 +52,7 @@ struct TuneArgs {
 // Adds the shared options to `cmd`; `study` selects list-valued --rng/--cr help texts.
 void add_tune_options(CLI::App& cmd, TuneArgs& args, bool study);
 
-// `tune --preset default` (the default): Cr 0.2, 130 generations, 17 refinement rounds, corner
+// `tune --preset default` (the default): Cr 0.2, 130 generations, 38 refinement rounds, corner
 // start, archive of 200, for every one of those options not given explicitly; `--preset paper`
 // keeps the paper's values (Cr 0.8, 150 generations, final population's front).
 void apply_tune_preset(const CLI::App& cmd, TuneArgs& args);

@@ -6,8 +6,8 @@ measured and not adopted.
 The problems, the runs and the hypervolume are seed_table.py's (same directory); the best known
 fronts come from a seed table's JSON (seed_table.py --out DIR writes DIR/seed_table.json), so both
 tables divide by the same figure. Each row is `tune` with the default preset plus the listed flags,
-every other flag left to the preset (the evaluation count is the preset's unless a row changes
---pop, --gen or --refine, as the row says).
+every other flag left to the preset; the evaluations column is the most any seed's run.json
+records (a row that changes --pop, --gen or --refine keeps within the paper's 200 x 150).
 
 Usage: alternatives.py --tune build/release/bin/fopid-tune --seed-table DIR/seed_table.json --out DIR2
                        [--seeds 10] [--threads 2]
@@ -29,38 +29,44 @@ DEPLOYED = "FOPID deployed (float32, 1 ms, noise cap 1000)"
 # (problem, flags): single changes to the default preset.
 ALTERNATIVES = [
     (FOPID, []),
+    (FOPID, ["--log-init", "0"]),
+    (FOPID, ["--log-init", "0.25"]),
+    (FOPID, ["--log-init", "0.75"]),
+    (FOPID, ["--refine", "17"]),
+    (FOPID, ["--log-init", "0", "--refine", "17"]),
     (FOPID, ["--refine-repair", "0.4"]),
     (FOPID, ["--refine-repair", "0.8"]),
     (FOPID, ["--refine-gaps", "0.3"]),
     (FOPID, ["--refine-gaps", "0.9"]),
     (FOPID, ["--refine-ends", "0.3"]),
-    (FOPID, ["--refine-ends", "0.7"]),
     (FOPID, ["--refine-bisect", "0.2"]),
     (FOPID, ["--refine-relative", "0"]),
-    (FOPID, ["--refine-relative", "0.3"]),
     (FOPID, ["--refine-sigma", "0.2,0.002"]),
-    (FOPID, ["--gen", "100", "--refine", "47"]),
-    (FOPID, ["--refine", "38"]),
-    (FOPID, ["--pop", "100", "--gen", "258", "--refine", "34"]),
-    (FOPID, ["--pop", "300", "--gen", "84", "--refine", "11"]),
+    (FOPID, ["--gen", "100", "--refine", "64"]),
+    (FOPID, ["--pop", "100", "--gen", "258", "--refine", "118"]),
+    (FOPID, ["--pop", "300", "--gen", "84", "--refine", "23"]),
     (FOPID, ["--restarts", "2", "--gen", "64"]),
-    (FOPID, ["--operators", "canonical", "--gen", "110"]),
-    (FOPID, ["--pareto-fraction", "0.5"]),
+    (FOPID, ["--operators", "canonical", "--gen", "110", "--refine", "39"]),
     (FOPID, ["--rng", "prng"]),
     (PID, []),
+    (PID, ["--refine", "17"]),
     (PID, ["--refine-bisect", "0"]),
-    (PID, ["--refine-bisect", "0.4"]),
-    (PID, ["--refine-repair", "0.4"]),
+    (PID, ["--log-init", "0.5"]),
     (PID, ["--refine-gaps", "0.9", "--refine-ends", "0.3"]),
-    (PID, ["--refine", "38"]),
     (DEPLOYED, []),
-    (DEPLOYED, ["--refine-bisect", "0.2"]),
-    (DEPLOYED, ["--refine-repair", "0.4"]),
-    (DEPLOYED, ["--refine-gaps", "0.6"]),
-    (DEPLOYED, ["--refine-relative", "0.5"]),
-    (DEPLOYED, ["--refine-ends", "0.1", "--refine-bisect", "0.4"]),
-    (DEPLOYED, ["--refine", "39"]),
-    (DEPLOYED, ["--operators", "gamultiobj", "--gen", "130"]),
+    (DEPLOYED, ["--refine", "17", "--refine-ends", "0.5", "--refine-bisect", "0"]),
+    (DEPLOYED, ["--refine", "17"]),
+    (DEPLOYED, ["--refine-ends", "0.5", "--refine-bisect", "0"]),
+    (DEPLOYED, ["--refine-bisect", "0.4"]),
+    (DEPLOYED, ["--refine-bisect", "0.8"]),
+    (DEPLOYED, ["--refine-ends", "0.15"]),
+    (DEPLOYED, ["--log-init", "0.5"]),
+    (DEPLOYED, ["--refine-repair", "0.3"]),
+    (DEPLOYED, ["--refine-relative", "0.3"]),
+    (DEPLOYED, ["--refine-gaps", "0.3"]),
+    (DEPLOYED, ["--gen", "70", "--refine", "79"]),
+    (DEPLOYED, ["--gen", "60", "--refine", "89"]),
+    (DEPLOYED, ["--operators", "gamultiobj", "--gen", "130", "--refine", "38"]),
 ]
 
 
@@ -75,17 +81,22 @@ def main():
     with open(a.seed_table) as f:
         best = {p: r["best_known"] for p, r in json.load(f).items()}
     os.makedirs(os.path.join(a.out, "runs"), exist_ok=True)
-    md = [f"| problem | flags added to the defaults | worst of seeds 1..{a.seeds} | median |", "|---|---|---|---|"]
+    md = [f"| problem | flags added to the defaults | evaluations (most of any seed) | worst of seeds 1..{a.seeds} | "
+          "median |", "|---|---|---|---|---|"]
     for problem, flags in ALTERNATIVES:
         tag = "".join(c for c in problem.split(" (")[0] if c.isalnum()) + "_" + \
               ("".join(c for c in "".join(flags) if c.isalnum() or c == ".") or "defaults")
         shares = []
+        evaluations = 0
         for seed in range(1, a.seeds + 1):
-            front = seed_table.run(a.tune, os.path.join(a.out, "runs", f"{tag}_{seed}"),
-                                   seed_table.PROBLEMS[problem] + flags + ["--seed", str(seed)], a.threads)
+            out = os.path.join(a.out, "runs", f"{tag}_{seed}")
+            front = seed_table.run(a.tune, out, seed_table.PROBLEMS[problem] + flags + ["--seed", str(seed)], a.threads)
             shares.append(100 * seed_table.hypervolume(front) / best[problem])
+            with open(os.path.join(out, "run.json")) as f:
+                evaluations = max(evaluations, json.load(f)["evaluations"])
         label = f"`{' '.join(flags)}`" if flags else "(defaults)"
-        md.append(f"| {problem.split(' (')[0]} | {label} | {min(shares):.1f} % | {statistics.median(shares):.1f} % |")
+        md.append(f"| {problem.split(' (')[0]} | {label} | {evaluations:,} | {min(shares):.1f} % | "
+                  f"{statistics.median(shares):.1f} % |")
         print(md[-1], file=sys.stderr, flush=True)
     with open(os.path.join(a.out, "alternatives.md"), "w") as f:
         f.write("\n".join(md) + "\n")

@@ -18,8 +18,9 @@ area any front of 200 members can hold of it. The gap between the two best-known
 the archive's size costs, whatever the search; the last column measures the search alone.
 
 Usage: seed_table.py --tune build/release/bin/fopid-tune --out DIR [--seeds 10] [--first-seed 1]
-                     [--threads 2] [--pagmo build/release/bin/bench_pagmo_compare]
---first-seed S runs seeds S .. S + seeds - 1: a check on seeds the defaults were not chosen on.
+                     [--threads 2] [--pagmo build/release/bin/bench_pagmo_compare] [--defaults-only]
+--first-seed S runs seeds S .. S + seeds - 1: a check on seeds the defaults were not chosen on;
+--defaults-only leaves out the paper rows (their union then does not enter the best known).
 Writes DIR/seed_table.md and DIR/seed_table.json; runs live under DIR/runs.
 """
 import argparse
@@ -114,6 +115,8 @@ def main():
     ap.add_argument("--first-seed", type=int, default=1)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--no-long", action="store_true", help="skip the long runs (best known = union of the rest)")
+    ap.add_argument("--defaults-only", action="store_true",
+                    help="only the defaults row of each problem (a check on more seeds; the paper rows are not run)")
     ap.add_argument("--pagmo", help="bench_pagmo_compare binary: adds pagmo2's nsga2 and moead (exact FOPID)")
     a = ap.parse_args()
     os.makedirs(os.path.join(a.out, "runs"), exist_ok=True)
@@ -123,6 +126,8 @@ def main():
         union = []
         rows = {}
         for sname, sargs in SETTINGS.items():
+            if a.defaults_only and sname != "defaults":
+                continue
             stag = "".join(c for c in sname if c.isalnum())
             hvs = []
             for seed in range(a.first_seed, a.first_seed + a.seeds):

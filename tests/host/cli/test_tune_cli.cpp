@@ -298,26 +298,26 @@ TEST(CliTune, DefaultPresetAndPaperPreset) {
   EXPECT_DOUBLE_EQ(jq["config"]["refinement"]["bisect_share"].get<double>(), 0.2);
   EXPECT_DOUBLE_EQ(jq["config"]["refinement"]["repair_share"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(jq["config"]["log_init"]["share"].get<double>(), 0.0);
-  EXPECT_LE(jq["evaluations"].get<int>(), 40 + 10 * 34 + 17 * 40);
-  EXPECT_GE(jq["evaluations"].get<int>(), 40 + 10 * 34 + 17 * 32);
+  EXPECT_LE(jq["evaluations"].get<int>(), 40 + 10 * 34 + 38 * 40);
+  EXPECT_GE(jq["evaluations"].get<int>(), 40 + 10 * 34 + 38 * 32);
   const auto ja = nlohmann::json::parse(slurp(d / "pa" / "run.json"));
   const auto jp = nlohmann::json::parse(slurp(d / "pp" / "run.json"));
   EXPECT_EQ(ja["config"]["archive_size"], 200);
-  EXPECT_EQ(ja["config"]["refinement"]["rounds"], 17);
+  EXPECT_EQ(ja["config"]["refinement"]["rounds"], 38);
   EXPECT_EQ(ja["config"]["corners"], true);
   EXPECT_DOUBLE_EQ(ja["config"]["log_init"]["share"].get<double>(), 0.5);  // the ideal FOPID's
   EXPECT_DOUBLE_EQ(ja["config"]["log_init"]["decades"].get<double>(), 3.0);
   EXPECT_DOUBLE_EQ(jp["config"]["log_init"]["share"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(ja["config"]["cr"].get<double>(), 0.2);
   // The repair's line searches spend at most 0.6 of each round's 40 evaluations, the rest are children.
-  EXPECT_LE(ja["evaluations"].get<int>(), 40 + 10 * 34 + 17 * 40);
-  EXPECT_GE(ja["evaluations"].get<int>(), 40 + 10 * 34 + 17 * 16);
+  EXPECT_LE(ja["evaluations"].get<int>(), 40 + 10 * 34 + 38 * 40);
+  EXPECT_GE(ja["evaluations"].get<int>(), 40 + 10 * 34 + 38 * 16);
   EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["gap_share"].get<double>(), 0.6);
   EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["repair_share"].get<double>(), 0.6);
   EXPECT_DOUBLE_EQ(jp["config"]["refinement"]["gap_share"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(jp["config"]["refinement"]["repair_share"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["bisect_share"].get<double>(), 0.0);  // the FOPID's
-  EXPECT_EQ(ja["hypervolume"]["per_generation"].size(), 11u + 17u);
+  EXPECT_EQ(ja["hypervolume"]["per_generation"].size(), 11u + 38u);
   EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["extension_share"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["relative_share"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(jp["config"]["refinement"]["relative_share"].get<double>(), 0.0);
@@ -341,7 +341,16 @@ TEST(CliTune, DefaultPresetAndPaperPreset) {
   EXPECT_EQ(jd["config"]["operators"], "canonical");
   EXPECT_EQ(jd["config"]["gen"], 110);
   EXPECT_DOUBLE_EQ(jd["config"]["log_init"]["share"].get<double>(), 0.0);
-  EXPECT_EQ(jd["evaluations"], 20 + 110 * 20 + 17 * 20);
+  // 39 rounds of 20 evaluations at most, 0.6 of them bisections that stop early when no child
+  // of a round left the feasible set.
+  EXPECT_LE(jd["evaluations"].get<int>(), 20 + 110 * 20 + 39 * 20);
+  EXPECT_GE(jd["evaluations"].get<int>(), 20 + 110 * 20 + 39 * 8);
+  EXPECT_EQ(jd["config"]["refinement"]["rounds"], 39);
+  EXPECT_DOUBLE_EQ(jd["config"]["refinement"]["ends_share"].get<double>(), 0.1);
+  EXPECT_DOUBLE_EQ(jd["config"]["refinement"]["bisect_share"].get<double>(), 0.6);
+  const auto jg = nlohmann::json::parse(slurp(d / "dg" / "run.json"));  // --operators given: not the SBX preset
+  EXPECT_EQ(jg["config"]["refinement"]["rounds"], 38);
+  EXPECT_DOUBLE_EQ(jg["config"]["refinement"]["bisect_share"].get<double>(), 0.0);
   EXPECT_EQ(nlohmann::json::parse(slurp(d / "dg" / "run.json"))["config"]["operators"], "gamultiobj");
   EXPECT_EQ(nlohmann::json::parse(slurp(d / "dp" / "run.json"))["config"]["operators"], "gamultiobj");
 }
