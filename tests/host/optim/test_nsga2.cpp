@@ -14,6 +14,7 @@
 #include "host/optim/hypervolume.hpp"
 #include "host/optim/make_random_source.hpp"
 #include "host/optim/zdt.hpp"
+#include "tests/host/optim/scripted_source.hpp"
 
 using namespace fopid::optim;
 
@@ -203,6 +204,34 @@ TEST(Nsga2, LogShareDrawsTheListedVariablesLogUniformly) {
   EXPECT_LT(log_x1_below_1, 60 + 30);
   EXPECT_GT(uniform_x0_below_1, 60 - 30);
   EXPECT_LT(uniform_x0_below_1, 60 + 30);
+}
+
+// The convention: the draw u counts decades down from the upper bound, x = upper 10^(-D u), so
+// u = 0 gives the upper bound, u = 1/2 half the decades below it and u -> 1 the floor; the
+// variables not listed keep lower + u (upper - lower).
+TEST(Nsga2, LogDrawCountsDecadesDownFromTheUpperBound) {
+  Box10 box;
+  Nsga2Options o;
+  o.population = 4;
+  o.generations = 1;
+  o.log_share = 1.0;
+  o.log_variables = {0};
+  fopid::optim::test::Scripted rng({0.0, 0.25, 0.5, 0.5, 1.0 / 3.0, 0.75, 0.999999, 0.1});
+  ThreadPool pool(1);
+  std::vector<std::array<double, 2>> initial;
+  run_nsga2(box, o, rng, pool, [&](const GenerationInfo& g) {
+    if (g.generation != 0) return;
+    for (std::size_t i = 0; i < g.evaluated.size(); ++i) initial.push_back({g.evaluated.x(i)[0], g.evaluated.x(i)[1]});
+  });
+  ASSERT_EQ(initial.size(), 4u);
+  EXPECT_DOUBLE_EQ(initial[0][0], 10.0);
+  EXPECT_NEAR(initial[1][0], 10.0 * std::pow(10.0, -1.5), 1e-12);
+  EXPECT_NEAR(initial[2][0], 1.0, 1e-12);
+  EXPECT_NEAR(initial[3][0], 0.01, 1e-6);
+  EXPECT_DOUBLE_EQ(initial[0][1], 2.5);
+  EXPECT_DOUBLE_EQ(initial[1][1], 5.0);
+  EXPECT_DOUBLE_EQ(initial[2][1], 7.5);
+  EXPECT_DOUBLE_EQ(initial[3][1], 1.0);
 }
 
 TEST(Nsga2, BadLogDrawOptionsNameTheirField) {
