@@ -5,7 +5,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "host/cli/output_format.hpp"
 #include "host/cli/usage_error.hpp"
@@ -99,7 +101,8 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
     cmd.add_option("--preset", a.preset,
                    "default: gamultiobj with Cr 0.2 and 130 generations then 38 rounds of front refinement (with "
                    "--approx discrete and no --step-test: canonical, 110 generations, 39 rounds, --refine-ends 0.1 "
-                   "--refine-bisect 0.6), --refine-extend 0.5; without --approx discrete also --refine-gaps 0.6, and "
+                   "--refine-bisect 0.6, --log-init 0.5 --log-gains kp,ki for the FOPID), --refine-extend 0.5; "
+                   "without --approx discrete also --refine-gaps 0.6, and "
                    "--refine-repair 0.6, --refine-relative 0.5 and --log-init 0.5 for the FOPID, --refine-bisect 0.2 "
                    "for the PID; corner start, archive of 200: at most the paper's 200 x 150 evaluations; "
                    "paper: the paper's configuration (Cr 0.8, 150 generations, no refinement, the final "
@@ -116,7 +119,11 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
     cmd.add_option("--log-init", a.log_init,
                    "share of the initial population (after the corners) whose gains kp, ki, kd are drawn "
                    "log-uniformly over the top 3 decades of their range instead of uniformly; default preset 0.5 for "
-                   "the FOPID without --approx discrete, else 0")
+                   "the FOPID (with --approx discrete and no --step-test: kp and ki only, --log-gains), else 0")
+        ->capture_default_str();
+    cmd.add_option("--log-gains", a.log_gains,
+                   "the gains --log-init draws log-uniformly, a comma list of kp, ki, kd; default preset kp,ki with "
+                   "--approx discrete and no --step-test")
         ->capture_default_str();
     cmd.add_option("--objectives", a.objectives,
                    "wgc,pm: maximise the gain crossover and the phase margin; wgc,pm,noise: also minimise the "
@@ -197,6 +204,14 @@ void apply_tune_preset(const CLI::App& cmd, TuneArgs& a) {
   if (deployed) {
     if (cmd.count("--refine-ends") == 0) a.refine_ends = 0.1;
     if (cmd.count("--refine-bisect") == 0) a.refine_bisect = 0.6;
+    // Its front has no FOPID branch at small kd to reach (kd of 0.05 to 0.1 is within SBX's reach)
+    // but runs at kp and ki near 0 from 0 to 38 rad/s: half the initial population drawn
+    // log-uniform in kp and ki, kd uniform, kept every seed of 1..50 on the front's high phase-margin
+    // end; with kd drawn log-uniform too the noise-cap end (kd 0.3 to 1.9) lost instead.
+    if (a.controller == "fopid") {
+      if (cmd.count("--log-init") == 0) a.log_init = 0.5;
+      if (cmd.count("--log-gains") == 0) a.log_gains = "kp,ki";
+    }
   }
   if (a.approx != "discrete") {
     if (cmd.count("--refine-gaps") == 0) a.refine_gaps = 0.6;
@@ -242,6 +257,22 @@ tune::TuneConfig config_from_args(const TuneArgs& a, const std::string& rng, dou
   c.restarts = a.restarts;
   c.nsga2.corners = a.corners;
   c.nsga2.log_share = a.log_init;
+  {
+    const std::vector<std::string> gains = {"kp", "ki", "kd"};
+    c.nsga2.log_variables.clear();
+    for (std::size_t from = 0; from <= a.log_gains.size();) {
+      const std::size_t comma = std::min(a.log_gains.find(',', from), a.log_gains.size());
+      const std::string name = a.log_gains.substr(from, comma - from);
+      const auto at = std::find(gains.begin(), gains.end(), name);
+      if (at == gains.end()) throw UsageError("--log-gains: '" + name + "' is not kp, ki or kd");
+      const auto j = static_cast<std::size_t>(at - gains.begin());
+      if (std::find(c.nsga2.log_variables.begin(), c.nsga2.log_variables.end(), j) != c.nsga2.log_variables.end()) {
+        throw UsageError("--log-gains: '" + name + "' is listed twice");
+      }
+      c.nsga2.log_variables.push_back(j);
+      from = comma + 1;
+    }
+  }
   c.objectives = tune::objective_set_from_string(a.objectives);
   c.refinement.children_per_round = a.pop;
   c.refinement.extension_share = a.refine_extend;

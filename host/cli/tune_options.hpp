@@ -35,6 +35,7 @@ struct TuneArgs {
   std::size_t restarts = 1;
   bool corners = false;
   double log_init = 0.0;
+  std::string log_gains = "kp,ki,kd";
   std::string refine_sigma = "0.05,0.002";
   double refine_extend = 0.0;
   double refine_ends = 0.5;

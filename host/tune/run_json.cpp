@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 #include "common/hosted/step_criteria.hpp"
 #include "host/design/fractional.hpp"
@@ -19,6 +20,13 @@ namespace {
 
 nlohmann::json optional_number(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json log_gain_names(const std::vector<std::size_t>& variables) {
+  static const char* const names[] = {"kp", "ki", "kd"};
+  nlohmann::json out = nlohmann::json::array();
+  for (const std::size_t j : variables) out.push_back(j < 3 ? names[j] : "?");
+  return out;
 }
 
 }  // namespace
@@ -37,7 +45,7 @@ nlohmann::json run_json(const TuneConfig& c, const TuneResult& r) {
       {"objectives", to_string(c.objectives)},
       {"archive_size", c.archive_size},
       {"corners", o.corners},
-      {"log_init", {{"share", o.log_share}, {"decades", o.log_decades}}},
+      {"log_init", {{"share", o.log_share}, {"decades", o.log_decades}, {"gains", log_gain_names(o.log_variables)}}},
       {"restarts", c.restarts},
       {"refinement",
        {{"rounds", c.refinement.rounds},

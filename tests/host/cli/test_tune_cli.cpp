@@ -150,6 +150,9 @@ TEST(CliTune, BadInputExitsTwoAndLeavesDirUntouched) {
       {"tune --log-init 1.5 --out " + d.string(), "--log-init"},
       {"tune --log-init -1e300 --out " + d.string(), "--log-init"},
       {"tune --log-init nan --out " + d.string(), "--log-init"},
+      {"tune --log-gains kp,lambda --out " + d.string(), "--log-gains: 'lambda' is not kp, ki or kd"},
+      {"tune --log-gains kd,kd --out " + d.string(), "--log-gains: 'kd' is listed twice"},
+      {"tune --log-gains '' --out " + d.string(), "--log-gains: '' is not kp, ki or kd"},
       {"tune --objectives wgc,pm,noise --out " + d.string(), "--objectives wgc,pm,noise needs --approx discrete"},
       {"tune --approx discrete --objectives wgc,noise --out " + d.string(), "--objectives must be wgc,pm or wgc,pm,noise"},
       // Counts do not wrap or clamp, and a run that could not finish or fit is refused up front.
@@ -307,6 +310,7 @@ TEST(CliTune, DefaultPresetAndPaperPreset) {
   EXPECT_EQ(ja["config"]["corners"], true);
   EXPECT_DOUBLE_EQ(ja["config"]["log_init"]["share"].get<double>(), 0.5);  // the ideal FOPID's
   EXPECT_DOUBLE_EQ(ja["config"]["log_init"]["decades"].get<double>(), 3.0);
+  EXPECT_EQ(ja["config"]["log_init"]["gains"], nlohmann::json({"kp", "ki", "kd"}));
   EXPECT_DOUBLE_EQ(jp["config"]["log_init"]["share"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(ja["config"]["cr"].get<double>(), 0.2);
   // The repair's line searches spend at most 0.6 of each round's 40 evaluations, the rest are children.
@@ -340,7 +344,9 @@ TEST(CliTune, DefaultPresetAndPaperPreset) {
   const auto jd = nlohmann::json::parse(slurp(d / "da" / "run.json"));
   EXPECT_EQ(jd["config"]["operators"], "canonical");
   EXPECT_EQ(jd["config"]["gen"], 110);
-  EXPECT_DOUBLE_EQ(jd["config"]["log_init"]["share"].get<double>(), 0.0);
+  // The deployed FOPID draws kp and ki log-uniformly, kd uniformly.
+  EXPECT_DOUBLE_EQ(jd["config"]["log_init"]["share"].get<double>(), 0.5);
+  EXPECT_EQ(jd["config"]["log_init"]["gains"], nlohmann::json({"kp", "ki"}));
   // 39 rounds of 20 evaluations at most, 0.6 of them bisections that stop early when no child
   // of a round left the feasible set.
   EXPECT_LE(jd["evaluations"].get<int>(), 20 + 110 * 20 + 39 * 20);
@@ -351,6 +357,7 @@ TEST(CliTune, DefaultPresetAndPaperPreset) {
   const auto jg = nlohmann::json::parse(slurp(d / "dg" / "run.json"));  // --operators given: not the SBX preset
   EXPECT_EQ(jg["config"]["refinement"]["rounds"], 38);
   EXPECT_DOUBLE_EQ(jg["config"]["refinement"]["bisect_share"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(jg["config"]["log_init"]["share"].get<double>(), 0.0);
   EXPECT_EQ(nlohmann::json::parse(slurp(d / "dg" / "run.json"))["config"]["operators"], "gamultiobj");
   EXPECT_EQ(nlohmann::json::parse(slurp(d / "dp" / "run.json"))["config"]["operators"], "gamultiobj");
 }

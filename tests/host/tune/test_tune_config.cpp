@@ -76,6 +76,20 @@ TEST(TuneConfig, BadInputNamesTheField) {
   EXPECT_TRUE(names(error_of([](tune::TuneConfig& c) { c.nsga2.gamultiobj.elite_count = 200; }),
                     "gamultiobj.elite_count"));
   EXPECT_TRUE(names(error_of([](tune::TuneConfig& c) { c.constraints.max_ms = 0.5; }), "constraints.max_ms"));
+  EXPECT_TRUE(names(error_of([](tune::TuneConfig& c) { c.nsga2.log_variables = {1, 3}; }), "log_variables"))
+      << "lambda is not a gain";
+  EXPECT_TRUE(names(error_of([](tune::TuneConfig& c) { c.nsga2.log_share = 1.5; }), "log_share"));
+}
+
+// A configuration that names no log variables draws all three gains; one that names some keeps them.
+TEST(TuneConfig, LogDrawsTheGains) {
+  tune::TuneConfig c;
+  tune::finalise_config(c);
+  EXPECT_EQ(c.nsga2.log_variables, (std::vector<std::size_t>{0, 1, 2}));
+  tune::TuneConfig k;
+  k.nsga2.log_variables = {0, 1};
+  tune::finalise_config(k);
+  EXPECT_EQ(k.nsga2.log_variables, (std::vector<std::size_t>{0, 1}));
 }
 
 TEST(TuneConfig, MessagesSpeakOfFieldsNotFlags) {
