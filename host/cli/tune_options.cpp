@@ -117,9 +117,10 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
                  "start from the box corners (2^n of them, at most a quarter of --pop) plus uniform draws; "
                  "on in the default preset, off in --preset paper");
     cmd.add_option("--log-init", a.log_init,
-                   "share of the initial population (after the corners) whose gains kp, ki, kd are drawn "
+                   "share of the initial population (after the corners) whose gains (--log-gains) are drawn "
                    "log-uniformly over the top 3 decades of their range instead of uniformly; default preset 0.5 for "
-                   "the FOPID (with --approx discrete and no --step-test: kp and ki only, --log-gains), else 0")
+                   "the FOPID without --approx discrete, and with --approx discrete and no --step-test (there kp and "
+                   "ki only, --log-gains), else 0")
         ->capture_default_str();
     cmd.add_option("--log-gains", a.log_gains,
                    "the gains --log-init draws log-uniformly, a comma list of kp, ki, kd; default preset kp,ki with "
