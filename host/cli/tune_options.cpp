@@ -261,9 +261,7 @@ tune::TuneConfig config_from_args(const TuneArgs& a, const std::string& rng, dou
   {
     const std::vector<std::string> gains = {"kp", "ki", "kd"};
     c.nsga2.log_variables.clear();
-    for (std::size_t from = 0; from <= a.log_gains.size();) {
-      const std::size_t comma = std::min(a.log_gains.find(',', from), a.log_gains.size());
-      const std::string name = a.log_gains.substr(from, comma - from);
+    for (const std::string& name : split_csv_line(a.log_gains)) {
       const auto at = std::find(gains.begin(), gains.end(), name);
       if (at == gains.end()) throw UsageError("--log-gains: '" + name + "' is not kp, ki or kd");
       const auto j = static_cast<std::size_t>(at - gains.begin());
@@ -271,7 +269,6 @@ tune::TuneConfig config_from_args(const TuneArgs& a, const std::string& rng, dou
         throw UsageError("--log-gains: '" + name + "' is listed twice");
       }
       c.nsga2.log_variables.push_back(j);
-      from = comma + 1;
     }
   }
   c.objectives = tune::objective_set_from_string(a.objectives);
