@@ -30,6 +30,8 @@ std::string flag_of(const std::string& field) {
       {"refinement.relative_share", "--refine-relative"},
       {"refinement.repair_share", "--refine-repair"},
       {"refinement.bisect_share", "--refine-bisect"},
+      {"refinement.bisect_steps", "--refine-bisect-steps"},
+      {"refinement.repair_edge_steps", "--refine-repair-edge"},
       {"refinement.gap_share", "--refine-gaps"},
       {"refinement.children_per_round", "--pop"},
       {"bounds", "--bounds"},

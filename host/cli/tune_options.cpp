@@ -101,7 +101,8 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
     cmd.add_option("--preset", a.preset,
                    "default: gamultiobj with Cr 0.2 and 130 generations then 38 rounds of front refinement (with "
                    "--approx discrete and no --step-test: canonical, 110 generations, 39 rounds, --refine-ends 0.1 "
-                   "--refine-bisect 0.6, --log-init 0.5 --log-gains kp,ki for the FOPID), --refine-extend 0.5; "
+                   "--refine-repair 0.3 --refine-bisect 0.3, --log-init 0.5 --log-gains kp,ki for the FOPID), "
+                   "--refine-extend 0.5, --refine-bisect-steps 12, --refine-repair-edge 8; "
                    "without --approx discrete also --refine-gaps 0.6, and "
                    "--refine-repair 0.6, --refine-relative 0.5 and --log-init 0.5 for the FOPID, --refine-bisect 0.2 "
                    "for the PID; corner start, archive of 200: at most the paper's 200 x 150 evaluations; "
@@ -159,13 +160,21 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
                    "share of each refinement round's evaluations spent on line searches from the children a "
                    "one-variable step made infeasible, along one other variable each, towards a lower violation, each "
                    "search that ends on the front continuing along the secant up to 8 times; default "
-                   "preset 0.6 for the FOPID without --approx discrete, else 0")
+                   "preset 0.6 for the FOPID without --approx discrete, 0.3 with --approx discrete and no "
+                   "--step-test, else 0")
+        ->capture_default_str();
+    cmd.add_option("--refine-repair-edge", a.refine_repair_edge,
+                   "bisections (0 .. 52) between a repair search's first feasible point and the infeasible one "
+                   "before it, so that the search ends on the constraint's edge; default preset 8")
         ->capture_default_str();
     cmd.add_option("--refine-bisect", a.refine_bisect,
                    "share of each refinement round's evaluations spent on bisections between the children a "
                    "one-variable step made infeasible and their parents, along that variable, towards the "
-                   "feasible set's edge; default preset 0.2 for the PID without --approx discrete, 0.6 with --approx "
-                   "discrete and no --step-test, else 0")
+                   "feasible set's edge, with what the repair left of its share; default preset 0.2 for the PID "
+                   "without --approx discrete, 0.3 with --approx discrete and no --step-test, else 0")
+        ->capture_default_str();
+    cmd.add_option("--refine-bisect-steps", a.refine_bisect_steps,
+                   "probes (1 .. 52) of each bisection: it ends within 2^-N of the step from the edge; default preset 12")
         ->capture_default_str();
     cmd.add_option("--refine-sigma", a.refine_sigma,
                    "START,END: perturbation standard deviation as a fraction of each variable's range, "
@@ -198,13 +207,17 @@ void apply_tune_preset(const CLI::App& cmd, TuneArgs& a) {
   // lies at kd of a few hundredths, where relative steps stay fine. The ideal PID front has no
   // such sheet; one of its branches starts at a feasibility edge (kp = ki = 0, kd just giving the
   // loop a crossover) that bisection from the steps overshooting it reaches. On the deployed problem
-  // gaps, repair and relative steps did not raise the worst seed; its front runs along edges (the
-  // noise cap, the stability edge where the gain margin goes to 0), which bisection reaches, and
-  // its ends hold little of its area (PM near 0 at 38 rad/s, wgc near 0 at 180 deg), so it gives
-  // them a tenth of the children and bisects with 0.6 of each round.
+  // gaps and relative steps did not raise the worst seed; its front runs along edges: the fold where
+  // |L| just touches 0 dB (its highest phase margins, below about 6 rad/s), which bisection
+  // reaches, and the noise cap (its tail, 26 to 38 rad/s, kd and mu in step), which repair searches
+  // landed on the cap (--refine-repair-edge) follow. Its ends hold little of its area (PM near 0
+  // at 38 rad/s, wgc near 0 at 180 deg), so it gives them a tenth of the children.
+  if (cmd.count("--refine-bisect-steps") == 0) a.refine_bisect_steps = 12;
+  if (cmd.count("--refine-repair-edge") == 0) a.refine_repair_edge = 8;
   if (deployed) {
     if (cmd.count("--refine-ends") == 0) a.refine_ends = 0.1;
-    if (cmd.count("--refine-bisect") == 0) a.refine_bisect = 0.6;
+    if (cmd.count("--refine-bisect") == 0) a.refine_bisect = 0.3;
+    if (cmd.count("--refine-repair") == 0) a.refine_repair = 0.3;
     // Its front has no FOPID branch at small kd to reach (kd of 0.05 to 0.1 is within SBX's reach)
     // but runs at kp and ki near 0 from 0 to 38 rad/s: half the initial population drawn
     // log-uniform in kp and ki, kd uniform, kept every seed of 1..50 on the front's high phase-margin
@@ -279,6 +292,8 @@ tune::TuneConfig config_from_args(const TuneArgs& a, const std::string& rng, dou
   c.refinement.repair_share = a.refine_repair;
   c.refinement.gap_share = a.refine_gaps;
   c.refinement.bisect_share = a.refine_bisect;
+  c.refinement.bisect_steps = a.refine_bisect_steps;
+  c.refinement.repair_edge_steps = a.refine_repair_edge;
   {
     const auto sg = parse_number_list(a.refine_sigma, "--refine-sigma");
     if (sg.size() != 2) throw UsageError("--refine-sigma needs START,END");

@@ -42,6 +42,8 @@ struct TuneArgs {
   double refine_relative = 0.0;
   double refine_repair = 0.0;
   double refine_bisect = 0.0;
+  std::size_t refine_bisect_steps = 6;
+  std::size_t refine_repair_edge = 0;
   double refine_gaps = 0.0;
   std::string objectives = "wgc,pm";  // tune only (the study's hypervolume is the 2-D one)
   double max_ms = 0.0, min_gm_db = 0.0, max_wgc = 0.0, max_noise_gain = 0.0;

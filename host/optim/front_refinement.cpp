@@ -36,6 +36,12 @@ void validate(const FrontRefinementOptions& o) {
     throw hosted::InputError("refinement.bisect_share",
                              "refinement bisect_share must be >= 0 and below 1 - repair_share (a round needs a child)");
   }
+  if (o.bisect_steps < 1 || o.bisect_steps > 52) {
+    throw hosted::InputError("refinement.bisect_steps", "refinement bisect_steps must be in 1 .. 52");
+  }
+  if (o.repair_edge_steps > 52) {
+    throw hosted::InputError("refinement.repair_edge_steps", "refinement repair_edge_steps must be in 0 .. 52");
+  }
   if (!(o.extension_share >= 0.0 && o.extension_share <= 1.0)) {
     throw hosted::InputError("refinement.extension_share", "refinement extension_share must be in [0, 1]");
   }
@@ -119,7 +125,7 @@ Gaps front_gaps(const Population& front) {
 // archive. Returns the evaluations spent.
 std::size_t repair_children(const Problem& problem, ParetoArchive& archive, const Population& children,
                             const std::vector<std::size_t>& moved, const std::vector<double>& moved_from,
-                            const std::vector<double>& step_fraction,
+                            const std::vector<double>& step_fraction, std::size_t edge_steps,
                             std::size_t budget, RandomSource& rng, ThreadPool& pool) {
   constexpr std::size_t kRepairSteps = 6;
   constexpr std::size_t kContinuations = 8;
@@ -137,6 +143,9 @@ std::size_t repair_children(const Problem& problem, ParetoArchive& archive, cons
     bool predicted = false;        // x is a prediction, to be evaluated as it is
     std::size_t continuations = 0;
     std::size_t steps_left = kRepairSteps;
+    std::size_t edge_left = 0;       // > 0 while bisecting between x (infeasible) and `feasible`
+    std::vector<double> feasible;    // the bisection's feasible end
+    bool feasible_admitted = false;  // whether the archive admitted it as its batch arrived
   };
   std::vector<Search> active;
   for (std::size_t i = 0; i < children.size() && active.size() < budget && dim > 1; ++i) {
@@ -156,7 +165,8 @@ std::size_t repair_children(const Problem& problem, ParetoArchive& archive, cons
   }
   std::size_t spent = 0;
   Population probes;
-  for (std::size_t probe = 0; probe < (kRepairSteps + 1) * (kContinuations + 1) && !active.empty() && spent < budget;
+  for (std::size_t probe = 0;
+       probe < (kRepairSteps + 1 + edge_steps) * (kContinuations + 1) && !active.empty() && spent < budget;
        ++probe) {
     if (active.size() > budget - spent) active.resize(budget - spent);
     probes.reset(active.size(), dim, problem.objective_count());
@@ -164,7 +174,11 @@ std::size_t repair_children(const Problem& problem, ParetoArchive& archive, cons
       auto x = probes.x(a);
       std::copy(active[a].x.begin(), active[a].x.end(), x.begin());
       const std::size_t k = active[a].variable;
-      if (!active[a].predicted) x[k] = std::clamp(x[k] + active[a].step, lo[k], hi[k]);
+      if (active[a].edge_left > 0) {
+        x[k] = 0.5 * (active[a].x[k] + active[a].feasible[k]);
+      } else if (!active[a].predicted) {
+        x[k] = std::clamp(x[k] + active[a].step, lo[k], hi[k]);
+      }
     }
     evaluate_batch(problem, probes, 0, probes.size(), pool);
     spent += probes.size();
@@ -177,11 +191,30 @@ std::size_t repair_children(const Problem& problem, ParetoArchive& archive, cons
     for (std::size_t a = 0; a < active.size(); ++a) {
       Search s = std::move(active[a]);
       const double v = probes.violation(a);
-      if (v == 0.0) {  // feasible: the archive was offered it
-        if (admitted[a] == 0 || probes.deferred_pending(a) || s.continuations == kContinuations) continue;
+      // A line search's first feasible point starts the bisection towards the edge (x holds the
+      // last infeasible point); its last probe ends it on the feasible end.
+      const bool edge_done = s.edge_left == 1;
+      if (s.edge_left > 0 || (v == 0.0 && !s.predicted && edge_steps > 0)) {
         const auto x = probes.x(a);
+        if (v == 0.0) {
+          s.feasible.assign(x.begin(), x.end());
+          s.feasible_admitted = admitted[a] != 0 && !probes.deferred_pending(a);
+        } else {
+          s.x.assign(x.begin(), x.end());
+        }
+        s.edge_left = s.edge_left > 0 ? s.edge_left - 1 : edge_steps;
+        if (s.edge_left > 0) {
+          next.push_back(std::move(s));
+          continue;
+        }
+      }
+      if (edge_done || v == 0.0) {  // feasible: the archive was offered it
+        const bool admitted_here = edge_done ? s.feasible_admitted : admitted[a] != 0 && !probes.deferred_pending(a);
+        if (!admitted_here || s.continuations == kContinuations) continue;
+        const auto p = probes.x(a);
+        const std::vector<double> x = edge_done ? s.feasible : std::vector<double>(p.begin(), p.end());
         for (std::size_t j = 0; j < dim; ++j) s.x[j] = std::clamp(x[j] + (x[j] - s.on_sheet[j]), lo[j], hi[j]);
-        s.on_sheet.assign(x.begin(), x.end());
+        s.on_sheet = x;
         s.predicted = true;
         s.step = s.first_step;
         s.turned = false;
@@ -218,20 +251,19 @@ std::size_t repair_children(const Problem& problem, ParetoArchive& archive, cons
 
 // Bisection between the children a one-variable step (or a boundary mutation) made infeasible and
 // their parents, along the variable that moved: the parent is feasible, so the interval holds the
-// feasible set's edge. Searches from eligible children in random order, kBisectSteps probes each,
+// feasible set's edge. Searches from eligible children in random order, `steps` probes each,
 // one batch per probe, until `budget` evaluations are spent; every probe is offered to the
 // archive. Returns the evaluations spent.
 std::size_t bisect_children(const Problem& problem, ParetoArchive& archive, const Population& children,
                             const std::vector<std::size_t>& moved, const std::vector<double>& moved_from,
-                            std::size_t budget, RandomSource& rng, ThreadPool& pool) {
-  constexpr std::size_t kBisectSteps = 6;
+                            std::size_t steps, std::size_t budget, RandomSource& rng, ThreadPool& pool) {
   const std::size_t dim = problem.dimension();
   std::vector<std::size_t> eligible;
   for (std::size_t i = 0; i < children.size(); ++i) {
     const double v = children.violation(i);
     if (moved[i] < dim && v > 0.0 && std::isfinite(v)) eligible.push_back(i);
   }
-  const std::size_t n = std::min(eligible.size(), std::max<std::size_t>(1, budget / kBisectSteps));
+  const std::size_t n = std::min(eligible.size(), std::max<std::size_t>(1, budget / steps));
   for (std::size_t k = 0; k < n; ++k) std::swap(eligible[k], eligible[k + rng.index(eligible.size() - k)]);
   struct Search {
     std::size_t child;
@@ -245,7 +277,7 @@ std::size_t bisect_children(const Problem& problem, ParetoArchive& archive, cons
   }
   std::size_t spent = 0;
   Population probes;
-  for (std::size_t step = 0; step < kBisectSteps && !active.empty() && spent < budget; ++step) {
+  for (std::size_t step = 0; step < steps && !active.empty() && spent < budget; ++step) {
     if (active.size() > budget - spent) active.resize(budget - spent);
     probes.reset(active.size(), dim, problem.objective_count());
     for (std::size_t a = 0; a < active.size(); ++a) {
@@ -340,11 +372,14 @@ std::size_t refine_front(const Problem& problem, ParetoArchive& archive, const F
     evaluate_batch(problem, children, 0, children.size(), pool);
     offer_resolving(problem, archive, children, pool);
     const std::size_t repaired = repair_budget > 0 ? repair_children(problem, archive, children, moved, moved_from, step_fraction,
-                                                                      repair_budget, rng, pool)
+                                                                      o.repair_edge_steps, repair_budget, rng, pool)
                                                    : 0;
-    const std::size_t bisected = bisect_budget > 0 ? bisect_children(problem, archive, children, moved, moved_from,
-                                                                      bisect_budget, rng, pool)
-                                                   : 0;
+    // What the repair left of its share (it starts only from children a step made infeasible)
+    // goes to the bisection.
+    const std::size_t bisected =
+        bisect_budget > 0 ? bisect_children(problem, archive, children, moved, moved_from, o.bisect_steps,
+                                            bisect_budget + repair_budget - repaired, rng, pool)
+                          : 0;
     evaluations += children.size() + repaired + bisected;
     if (observer) observer(r + 1, children.size() + repaired + bisected);
   }

@@ -42,17 +42,25 @@
 // feasible set is a thin sheet through the parent (the AVR FOPID's tail, where kp has to rise with
 // kd) a step in one variable leaves it and one in another brings it back; comparing violations
 // compares the distance to the sheet as long as the violation's discrete parts (an unstable loop's
-// 1 + right-half-plane poles) stay the same along the search. A search that ends on a feasible
+// 1 + right-half-plane poles) stay the same along the search. With `repair_edge_steps` N > 0, a
+// search that reaches a feasible point first bisects N times between it and the last infeasible
+// one, along the same variable, and ends on the feasible end: where the front lies on the
+// constraint itself (the deployed FOPID's tail on the noise cap, kd and mu in step) the search ends
+// on it, not a doubled step inside it. A search that ends on a feasible
 // point the archive admits continues along the sheet (predictor-corrector continuation): the next
 // point is the last one plus the secant from the previous point on the sheet (the parent first),
 // corrected by a new line search along the same variable when it is infeasible, up to eight
 // times. Along the FOPID's tail the secant carries kp's rise with kd, so one search walks where
 // one-variable steps would each have to be repaired from scratch.
 //
-// Bisection: a share `bisect_share` of each round's evaluations (also taken from its children) goes
-// to bisections between the children a one-variable step or a boundary mutation made infeasible
-// and their parents, along the variable that moved: six probes each, keeping the feasible end, so
-// a search ends within 1/64 of the step from the feasible set's edge. Searches start from eligible
+// Bisection: a share `bisect_share` of each round's evaluations (also taken from its children),
+// and what the repair left of its own share, goes to bisections between the children a
+// one-variable step or a boundary mutation made infeasible and their parents, along the variable
+// that moved: `bisect_steps` probes each (default 6), keeping the feasible end, so a search ends
+// within 2^-bisect_steps of the step from the feasible set's edge. Where the front's points are
+// folds (the deployed FOPID's highest phase margins, where |L| just touches 0 dB and the phase
+// margin falls steeply with the distance from that edge) 12 probes hold more of its area than 6
+// (seed table in host/tune/README.md). Searches start from eligible
 // children in random order, one batch per probe; every probe is offered to the archive. Where a
 // front's stretch ends on such an edge (the AVR PID's branch that starts where kp = ki = 0 and kd
 // just gives the loop a gain crossover, the phase margin rising steeply towards it), one-variable
@@ -80,6 +88,8 @@ struct FrontRefinementOptions {
   double repair_share = 0.0;
   double gap_share = 0.0;
   double bisect_share = 0.0;  // repair_share + bisect_share < 1
+  std::size_t bisect_steps = 6;       // 1 .. 52 (2^-52 of a step is a double's resolution)
+  std::size_t repair_edge_steps = 0;  // 0 .. 52
 };
 
 // Throws hosted::InputError naming the field (refinement.sigma_start, refinement.ends_share, ...).

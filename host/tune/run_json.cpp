@@ -58,7 +58,9 @@ nlohmann::json run_json(const TuneConfig& c, const TuneResult& r) {
         {"relative_share", c.refinement.relative_share},
         {"gap_share", c.refinement.gap_share},
         {"repair_share", c.refinement.repair_share},
-        {"bisect_share", c.refinement.bisect_share}}},
+        {"bisect_share", c.refinement.bisect_share},
+        {"bisect_steps", c.refinement.bisect_steps},
+        {"repair_edge_steps", c.refinement.repair_edge_steps}}},
       {"front", c.archive_size > 0 ? "external archive of every feasible non-dominated candidate evaluated, "
                                      "thinned by crowding distance to archive_size"
                                    : "feasible first front of the final population"},

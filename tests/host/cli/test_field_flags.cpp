@@ -40,7 +40,9 @@ TEST(FieldFlags, EveryTunedOptionHasItsFlag) {
            {"objectives", "--objectives"}, {"restart_operators", "--operators"},
            {"refinement.extension_share", "--refine-extend"}, {"refinement.relative_share", "--refine-relative"},
            {"refinement.ends_share", "--refine-ends"}, {"refinement.gap_share", "--refine-gaps"},
-           {"refinement.repair_share", "--refine-repair"}, {"refinement.bisect_share", "--refine-bisect"}, {"log_share", "--log-init"}}) {
+           {"refinement.repair_share", "--refine-repair"}, {"refinement.bisect_share", "--refine-bisect"}, {"log_share", "--log-init"},
+           {"refinement.bisect_steps", "--refine-bisect-steps"},
+           {"refinement.repair_edge_steps", "--refine-repair-edge"}}) {
     EXPECT_EQ(flag_of(field), flag) << field;
   }
 }

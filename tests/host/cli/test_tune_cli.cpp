@@ -147,6 +147,12 @@ TEST(CliTune, BadInputExitsTwoAndLeavesDirUntouched) {
       {"tune --refine-repair 0.5 --refine-bisect 0.5 --out " + d.string(), "--refine-bisect"},
       {"tune --refine-repair 1 --out " + d.string(), "--refine-repair"},
       {"tune --refine-gaps 1.5 --out " + d.string(), "--refine-gaps"},
+      {"tune --refine-bisect-steps 0 --out " + d.string(), "--refine-bisect-steps"},
+      {"tune --refine-bisect-steps 53 --out " + d.string(), "--refine-bisect-steps"},
+      {"tune --refine-bisect-steps -3 --out " + d.string(), "--refine-bisect-steps"},
+      {"tune --refine-bisect-steps 1e300 --out " + d.string(), "--refine-bisect-steps"},
+      {"tune --refine-repair-edge 53 --out " + d.string(), "--refine-repair-edge"},
+      {"tune --refine-repair-edge nan --out " + d.string(), "--refine-repair-edge"},
       {"tune --log-init 1.5 --out " + d.string(), "--log-init"},
       {"tune --log-init -1e300 --out " + d.string(), "--log-init"},
       {"tune --log-init nan --out " + d.string(), "--log-init"},
@@ -321,6 +327,10 @@ TEST(CliTune, DefaultPresetAndPaperPreset) {
   EXPECT_DOUBLE_EQ(jp["config"]["refinement"]["gap_share"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(jp["config"]["refinement"]["repair_share"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["bisect_share"].get<double>(), 0.0);  // the FOPID's
+  EXPECT_EQ(ja["config"]["refinement"]["bisect_steps"], 12);
+  EXPECT_EQ(ja["config"]["refinement"]["repair_edge_steps"], 8);
+  EXPECT_EQ(jp["config"]["refinement"]["bisect_steps"], 6);
+  EXPECT_EQ(jp["config"]["refinement"]["repair_edge_steps"], 0);
   EXPECT_EQ(ja["hypervolume"]["per_generation"].size(), 11u + 38u);
   EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["extension_share"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(ja["config"]["refinement"]["relative_share"].get<double>(), 0.5);
@@ -347,13 +357,16 @@ TEST(CliTune, DefaultPresetAndPaperPreset) {
   // The deployed FOPID draws kp and ki log-uniformly, kd uniformly.
   EXPECT_DOUBLE_EQ(jd["config"]["log_init"]["share"].get<double>(), 0.5);
   EXPECT_EQ(jd["config"]["log_init"]["gains"], nlohmann::json({"kp", "ki"}));
-  // 39 rounds of 20 evaluations at most, 0.6 of them bisections that stop early when no child
-  // of a round left the feasible set.
+  // 39 rounds of 20 evaluations at most, 0.3 of them repair and 0.3 bisections, which stop early
+  // when no child of a round left the feasible set.
   EXPECT_LE(jd["evaluations"].get<int>(), 20 + 110 * 20 + 39 * 20);
   EXPECT_GE(jd["evaluations"].get<int>(), 20 + 110 * 20 + 39 * 8);
   EXPECT_EQ(jd["config"]["refinement"]["rounds"], 39);
   EXPECT_DOUBLE_EQ(jd["config"]["refinement"]["ends_share"].get<double>(), 0.1);
-  EXPECT_DOUBLE_EQ(jd["config"]["refinement"]["bisect_share"].get<double>(), 0.6);
+  EXPECT_DOUBLE_EQ(jd["config"]["refinement"]["bisect_share"].get<double>(), 0.3);
+  EXPECT_DOUBLE_EQ(jd["config"]["refinement"]["repair_share"].get<double>(), 0.3);
+  EXPECT_EQ(jd["config"]["refinement"]["bisect_steps"], 12);
+  EXPECT_EQ(jd["config"]["refinement"]["repair_edge_steps"], 8);
   const auto jg = nlohmann::json::parse(slurp(d / "dg" / "run.json"));  // --operators given: not the SBX preset
   EXPECT_EQ(jg["config"]["refinement"]["rounds"], 38);
   EXPECT_DOUBLE_EQ(jg["config"]["refinement"]["bisect_share"].get<double>(), 0.0);

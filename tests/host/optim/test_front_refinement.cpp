@@ -11,6 +11,8 @@
 #include <cmath>
 #include <mutex>
 #include <span>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "common/hosted/input_error.hpp"
@@ -101,6 +103,24 @@ TEST(FrontRefinement, RejectsBadOptions) {
   EXPECT_THROW(validate(o), fopid::hosted::InputError);
   o = {};
   EXPECT_NO_THROW(validate(o));
+  const auto field = [](const FrontRefinementOptions& bad) {
+    try {
+      validate(bad);
+    } catch (const fopid::hosted::InputError& e) {
+      return e.field();
+    }
+    return std::string("accepted");
+  };
+  o.bisect_steps = 0;
+  EXPECT_EQ(field(o), "refinement.bisect_steps");
+  o.bisect_steps = 53;
+  EXPECT_EQ(field(o), "refinement.bisect_steps");
+  o.bisect_steps = 52;
+  EXPECT_EQ(field(o), "accepted");
+  o.repair_edge_steps = 53;
+  EXPECT_EQ(field(o), "refinement.repair_edge_steps");
+  o.repair_edge_steps = 0;
+  EXPECT_EQ(field(o), "accepted");
 }
 
 namespace {
@@ -421,4 +441,97 @@ TEST(FrontRefinement, BisectionTurnsStepsThatOvershootAFeasibilityEdgeIntoPoints
   // Plain steps do approach the edge from 5 (the comparison is not with a run that stood still).
   EXPECT_LT(plain.distance, 0.1 * (kEdge - 5.0));
   EXPECT_LT(bisected.distance, 0.01 * plain.distance) << plain.distance << " without bisection";
+}
+
+namespace {
+
+// f = (-x0, -x1) on [0, 10]^2, feasible where x0 + x1 <= 10 (violation 1 + the excess): the front
+// is the whole constraint line, and every feasible point off it is dominated by one on it.
+class Simplex final : public Problem {
+ public:
+  std::size_t dimension() const override { return 2; }
+  std::size_t objective_count() const override { return 2; }
+  const std::vector<double>& lower_bounds() const override { return lo_; }
+  const std::vector<double>& upper_bounds() const override { return hi_; }
+  double evaluate(std::span<const double> x, std::span<double> f) const override {
+    f[0] = -x[0];
+    f[1] = -x[1];
+    const double excess = x[0] + x[1] - 10.0;
+    return excess > 0.0 ? 1.0 + excess : 0.0;
+  }
+
+ private:
+  std::vector<double> lo_{0, 0}, hi_{10, 10};
+};
+
+// Mean distance below the line x0 + x1 = 10 of the archive's members after repair-only rounds
+// from (5, 5), and how many members there are.
+std::pair<double, std::size_t> simplex_repair(std::size_t edge_steps) {
+  const Simplex problem;
+  Population start(1, 2, 2);
+  start.x(0)[0] = start.x(0)[1] = 5.0;
+  start.f(0)[0] = start.f(0)[1] = -5.0;
+  start.violation(0) = 0.0;
+  ParetoArchive archive(1000, 2, 2);
+  archive.offer(start);
+  auto rng = make_random_source("prng", 11);
+  ThreadPool pool(2);
+  FrontRefinementOptions o;
+  o.rounds = 5;
+  o.children_per_round = 100;
+  o.sigma_end = o.sigma_start;
+  o.boundary_probability = 0.0;
+  o.ends_share = 0.0;
+  o.repair_share = 0.6;
+  o.repair_edge_steps = edge_steps;
+  refine_front(problem, archive, o, *rng, pool);
+  const Population& m = archive.members();
+  double gap = 0.0;
+  for (std::size_t i = 0; i < m.size(); ++i) gap += 10.0 - m.x(i)[0] - m.x(i)[1];
+  return {gap / static_cast<double>(m.size()), m.size()};
+}
+
+}  // namespace
+
+// A repair search's first feasible point lies up to its (doubled) step inside the constraint;
+// bisecting 8 times towards the infeasible point before it ends the search within 2^-8 of that
+// step from the edge, where this front lies, so the archive's members end two orders of
+// magnitude closer to it.
+TEST(FrontRefinement, RepairEdgeStepsEndSearchesOnTheConstraint) {
+  const auto [plain_gap, plain_members] = simplex_repair(0);
+  const auto [edge_gap, edge_members] = simplex_repair(8);
+  ASSERT_GT(plain_members, 10u);
+  ASSERT_GT(edge_members, 10u);
+  EXPECT_GT(plain_gap, 0.0);
+  EXPECT_LT(edge_gap, 0.01 * plain_gap) << plain_gap << " without the edge steps";
+}
+
+// The bisection spends what the repair leaves: where no child can start a repair (every step a
+// boundary mutation), a split of 0.3 repair and 0.3 bisection runs as a bisection share of 0.6.
+TEST(FrontRefinement, BisectionSpendsWhatTheRepairLeaves) {
+  const auto run = [](double repair, double bisect) {
+    const Edge edge;
+    Population start(1, 2, 2);
+    start.x(0)[0] = 5.0;
+    start.x(0)[1] = 0.0;
+    start.f(0)[0] = -5.0;
+    start.f(0)[1] = 0.0;
+    start.violation(0) = 0.0;
+    ParetoArchive archive(10, 2, 2);
+    archive.offer(start);
+    auto rng = make_random_source("prng", 3);
+    ThreadPool pool(1);
+    FrontRefinementOptions o;
+    o.rounds = 5;
+    o.children_per_round = 100;
+    o.boundary_probability = 1.0;
+    o.repair_share = repair;
+    o.bisect_share = bisect;
+    const std::size_t n = refine_front(edge, archive, o, *rng, pool);
+    return std::make_pair(n, edge.best_x0);
+  };
+  const auto split = run(0.3, 0.3), bisect_only = run(0.0, 0.6);
+  EXPECT_EQ(split, bisect_only);
+  // The repair's share was not dropped: 40 children and 30 bisection probes a round make 350.
+  EXPECT_GT(split.first, 5u * 70u);
 }
