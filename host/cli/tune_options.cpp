@@ -63,7 +63,7 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
   if (study) {
     cmd.add_option("--gen", a.gen, "generations (>= 1)")->capture_default_str();
   } else {
-    cmd.add_option("--gen", a.gen, "generations (>= 1); default preset 130 (110 with --approx discrete without --step-test), --preset "
+    cmd.add_option("--gen", a.gen, "generations (>= 1); default preset 130 (40 with --approx discrete without --step-test), --preset "
                    "paper 150");
   }
   cmd.add_option("--elite", a.elite, "gamultiobj elite count E (N - E children per generation)")
@@ -100,7 +100,7 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
   if (!study) {
     cmd.add_option("--preset", a.preset,
                    "default: gamultiobj with Cr 0.2 and 130 generations then 38 rounds of front refinement (with "
-                   "--approx discrete and no --step-test: canonical, 110 generations, 39 rounds, --refine-ends 0.1 "
+                   "--approx discrete and no --step-test: canonical, 40 generations, 109 rounds, --refine-ends 0.1 "
                    "--refine-repair 0.3 --refine-bisect 0.3, --log-init 0.5 --log-gains kp,ki for the FOPID), "
                    "--refine-extend 0.5, --refine-bisect-steps 12, --refine-repair-edge 8; "
                    "without --approx discrete also --refine-gaps 0.6, and "
@@ -139,7 +139,7 @@ void add_tune_options(CLI::App& cmd, TuneArgs& a, bool study) {
                    "rounds of front refinement after the generations: --pop children per round, each a Gaussian "
                    "step in one variable of an archive member (half of them from the front's two ends; with "
                    "probability 0.1 the variable is set to the bound it steps towards), offered back to the "
-                   "archive; default preset 38 (39 with --approx discrete and no --step-test), --preset paper 0");
+                   "archive; default preset 38 (109 with --approx discrete and no --step-test), --preset paper 0");
     cmd.add_option("--refine-extend", a.refine_extend,
                    "share of the refinement children of the front's ends that extrapolate beyond the end along "
                    "the front (x_end + t (x_end - x_near), t in (0, 2], x_near one of the 3 members nearest the end) "
@@ -191,15 +191,17 @@ void apply_tune_preset(const CLI::App& cmd, TuneArgs& a) {
   // the population where intermediate crossover collapses it onto one branch on some seeds, and
   // intermediate crossover finds the ideal FOPID front's ends where SBX does not (seed table in
   // host/tune/README.md). With a step test the feasible set is a small island that SBX did not
-  // reach at all at the demo's settings, so that case keeps intermediate crossover. SBX has N
-  // children a generation against N - E: 110 generations keep the evaluation count.
+  // reach at all at the demo's settings, so that case keeps intermediate crossover. Its
+  // refinement, repair on the noise cap and bisection at the fold, gains more per evaluation than
+  // SBX's generations once these have found the front's branches, so 40 generations and 109
+  // rounds (seed tables and alternatives in host/tune/README.md).
   const bool deployed = a.approx == "discrete" && a.step_test_file.empty() && cmd.count("--operators") == 0;
   if (deployed) a.operators = "canonical";
   if (cmd.count("--cr") == 0) a.cr = "0.2";
-  if (cmd.count("--gen") == 0) a.gen = deployed ? 110 : 130;
+  if (cmd.count("--gen") == 0) a.gen = deployed ? 40 : 130;
   // The rounds fill the paper's budget of 200 x 150 = 30 000 evaluations: 200 + 130 x 170 +
-  // 38 x 200 = 29 900 with gamultiobj (elite 30), 200 + 110 x 200 + 39 x 200 = 30 000 with SBX.
-  if (cmd.count("--refine") == 0) a.refine = deployed ? 39 : 38;
+  // 38 x 200 = 29 900 with gamultiobj (elite 30), 200 + 40 x 200 + 109 x 200 = 30 000 with SBX.
+  if (cmd.count("--refine") == 0) a.refine = deployed ? 109 : 38;
   if (cmd.count("--refine-extend") == 0) a.refine_extend = 0.5;
   // The ideal FOPID front's tail (mu = 2, wgc rising with kd) is a thin feasible sheet sparsely
   // held: children from the edges of its gaps, and line searches back onto the sheet from the

@@ -342,7 +342,7 @@ TEST(CliTune, DefaultPresetAndPaperPreset) {
   EXPECT_EQ(jp["config"]["corners"], false);
   EXPECT_DOUBLE_EQ(jp["config"]["cr"].get<double>(), 0.8);
   EXPECT_EQ(jp["evaluations"], 40 + 10 * 34);
-  // The deployed problem's default is SBX with polynomial mutation, 110 generations of N children;
+  // The deployed problem's default is SBX with polynomial mutation, 40 generations of N children;
   // operators given explicitly win, and the paper preset keeps gamultiobj.
   for (const auto& r : run_each({"tune --approx discrete --pop 20 --quiet --out " + (d / "da").string(),
                                  "tune --approx discrete --operators gamultiobj --pop 20 --elite 4 --gen 5 --quiet --out " +
@@ -353,15 +353,15 @@ TEST(CliTune, DefaultPresetAndPaperPreset) {
   }
   const auto jd = nlohmann::json::parse(slurp(d / "da" / "run.json"));
   EXPECT_EQ(jd["config"]["operators"], "canonical");
-  EXPECT_EQ(jd["config"]["gen"], 110);
+  EXPECT_EQ(jd["config"]["gen"], 40);
   // The deployed FOPID draws kp and ki log-uniformly, kd uniformly.
   EXPECT_DOUBLE_EQ(jd["config"]["log_init"]["share"].get<double>(), 0.5);
   EXPECT_EQ(jd["config"]["log_init"]["gains"], nlohmann::json({"kp", "ki"}));
-  // 39 rounds of 20 evaluations at most, 0.3 of them repair and 0.3 bisections, which stop early
+  // 109 rounds of 20 evaluations at most, 0.3 of them repair and 0.3 bisections, which stop early
   // when no child of a round left the feasible set.
-  EXPECT_LE(jd["evaluations"].get<int>(), 20 + 110 * 20 + 39 * 20);
-  EXPECT_GE(jd["evaluations"].get<int>(), 20 + 110 * 20 + 39 * 8);
-  EXPECT_EQ(jd["config"]["refinement"]["rounds"], 39);
+  EXPECT_LE(jd["evaluations"].get<int>(), 20 + 40 * 20 + 109 * 20);
+  EXPECT_GE(jd["evaluations"].get<int>(), 20 + 40 * 20 + 109 * 8);
+  EXPECT_EQ(jd["config"]["refinement"]["rounds"], 109);
   EXPECT_DOUBLE_EQ(jd["config"]["refinement"]["ends_share"].get<double>(), 0.1);
   EXPECT_DOUBLE_EQ(jd["config"]["refinement"]["bisect_share"].get<double>(), 0.3);
   EXPECT_DOUBLE_EQ(jd["config"]["refinement"]["repair_share"].get<double>(), 0.3);

@@ -431,8 +431,8 @@ EdgeOutcome refine_edge(double bisect_share) {
 }  // namespace
 
 // Steps from the best member overshoot the edge as often as they approach it; bisecting each
-// overshoot back towards its parent ends within 1/64 of the step from the edge. At the same budget
-// the bisecting run ends two orders of magnitude closer to the front.
+// overshoot back towards its parent ends within 2^-6 of the step from the edge (6 probes, the
+// default). At the same budget the bisecting run ends two orders of magnitude closer to the front.
 TEST(FrontRefinement, BisectionTurnsStepsThatOvershootAFeasibilityEdgeIntoPointsAtIt) {
   const EdgeOutcome plain = refine_edge(0.0), bisected = refine_edge(0.3);
   EXPECT_EQ(plain.evaluations, 500u);
