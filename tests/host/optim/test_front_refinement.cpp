@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "common/hosted/input_error.hpp"
+#include "host/optim/box_problem.hpp"
 #include "host/optim/hypervolume.hpp"
 #include "host/optim/make_random_source.hpp"
 #include "host/optim/nsga2.hpp"
@@ -268,15 +269,30 @@ struct BandOutcome {
   std::size_t evaluations_returned, evaluations, feasible;
 };
 
-// An archive holding the one band point (5, 5).
-ParetoArchive band_centre() {
+// An archive of `capacity` holding one feasible member, x = (x0, x1) with objectives (f0, f1).
+ParetoArchive one_member(double x0, double x1, double f0, double f1, std::size_t capacity) {
   Population start(1, 2, 2);
-  start.x(0)[0] = start.x(0)[1] = 5.0;
-  start.f(0)[0] = start.f(0)[1] = 5.0;
+  start.x(0)[0] = x0;
+  start.x(0)[1] = x1;
+  start.f(0)[0] = f0;
+  start.f(0)[1] = f1;
   start.violation(0) = 0.0;
-  ParetoArchive archive(1000, 2, 2);
+  ParetoArchive archive(capacity, 2, 2);
   archive.offer(start);
   return archive;
+}
+
+// An archive holding the one band point (5, 5).
+ParetoArchive band_centre() { return one_member(5.0, 5.0, 5.0, 5.0, 1000); }
+
+// Five rounds of 100 children, every step of the same size, no boundary mutation.
+FrontRefinementOptions five_even_rounds() {
+  FrontRefinementOptions o;
+  o.rounds = 5;
+  o.children_per_round = 100;
+  o.sigma_end = o.sigma_start;
+  o.boundary_probability = 0.0;
+  return o;
 }
 
 BandOutcome refine_band(double repair_share) {
@@ -284,11 +300,7 @@ BandOutcome refine_band(double repair_share) {
   ParetoArchive archive = band_centre();
   auto rng = make_random_source("prng", 5);
   ThreadPool pool(2);
-  FrontRefinementOptions o;
-  o.rounds = 5;
-  o.children_per_round = 100;
-  o.sigma_end = o.sigma_start;
-  o.boundary_probability = 0.0;
+  FrontRefinementOptions o = five_even_rounds();
   o.repair_share = repair_share;
   const std::size_t n = refine_front(band, archive, o, *rng, pool);
   return {n, band.evaluations, band.feasible};
@@ -407,22 +419,18 @@ struct EdgeOutcome {
   double distance;
 };
 
-EdgeOutcome refine_edge(double bisect_share) {
+// Five rounds of 100 from the member (5, 0); `repair_share` and `boundary_probability` as given.
+EdgeOutcome refine_edge(double bisect_share, double repair_share = 0.0, double boundary_probability = 0.1) {
   const Edge edge;
-  Population start(1, 2, 2);
-  start.x(0)[0] = 5.0;
-  start.x(0)[1] = 0.0;
-  start.f(0)[0] = -5.0;
-  start.f(0)[1] = 0.0;
-  start.violation(0) = 0.0;
-  ParetoArchive archive(10, 2, 2);
-  archive.offer(start);
+  ParetoArchive archive = one_member(5.0, 0.0, -5.0, 0.0, 10);
   auto rng = make_random_source("prng", 3);
   ThreadPool pool(2);
   FrontRefinementOptions o;
   o.rounds = 5;
   o.children_per_round = 100;
   o.bisect_share = bisect_share;
+  o.repair_share = repair_share;
+  o.boundary_probability = boundary_probability;
   const std::size_t n = refine_front(edge, archive, o, *rng, pool);
   EXPECT_EQ(n, edge.evaluations);
   return {n, kEdge - edge.best_x0};
@@ -447,40 +455,25 @@ namespace {
 
 // f = (-x0, -x1) on [0, 10]^2, feasible where x0 + x1 <= 10 (violation 1 + the excess): the front
 // is the whole constraint line, and every feasible point off it is dominated by one on it.
-class Simplex final : public Problem {
+class Simplex final : public BoxProblem {
  public:
-  std::size_t dimension() const override { return 2; }
-  std::size_t objective_count() const override { return 2; }
-  const std::vector<double>& lower_bounds() const override { return lo_; }
-  const std::vector<double>& upper_bounds() const override { return hi_; }
+  Simplex() : BoxProblem({0, 0}, {10, 10}, 2) {}
   double evaluate(std::span<const double> x, std::span<double> f) const override {
     f[0] = -x[0];
     f[1] = -x[1];
     const double excess = x[0] + x[1] - 10.0;
     return excess > 0.0 ? 1.0 + excess : 0.0;
   }
-
- private:
-  std::vector<double> lo_{0, 0}, hi_{10, 10};
 };
 
 // Mean distance below the line x0 + x1 = 10 of the archive's members after repair-only rounds
 // from (5, 5), and how many members there are.
 std::pair<double, std::size_t> simplex_repair(std::size_t edge_steps) {
   const Simplex problem;
-  Population start(1, 2, 2);
-  start.x(0)[0] = start.x(0)[1] = 5.0;
-  start.f(0)[0] = start.f(0)[1] = -5.0;
-  start.violation(0) = 0.0;
-  ParetoArchive archive(1000, 2, 2);
-  archive.offer(start);
+  ParetoArchive archive = one_member(5.0, 5.0, -5.0, -5.0, 1000);
   auto rng = make_random_source("prng", 11);
   ThreadPool pool(2);
-  FrontRefinementOptions o;
-  o.rounds = 5;
-  o.children_per_round = 100;
-  o.sigma_end = o.sigma_start;
-  o.boundary_probability = 0.0;
+  FrontRefinementOptions o = five_even_rounds();
   o.ends_share = 0.0;
   o.repair_share = 0.6;
   o.repair_edge_steps = edge_steps;
@@ -509,29 +502,9 @@ TEST(FrontRefinement, RepairEdgeStepsEndSearchesOnTheConstraint) {
 // The bisection spends what the repair leaves: where no child can start a repair (every step a
 // boundary mutation), a split of 0.3 repair and 0.3 bisection runs as a bisection share of 0.6.
 TEST(FrontRefinement, BisectionSpendsWhatTheRepairLeaves) {
-  const auto run = [](double repair, double bisect) {
-    const Edge edge;
-    Population start(1, 2, 2);
-    start.x(0)[0] = 5.0;
-    start.x(0)[1] = 0.0;
-    start.f(0)[0] = -5.0;
-    start.f(0)[1] = 0.0;
-    start.violation(0) = 0.0;
-    ParetoArchive archive(10, 2, 2);
-    archive.offer(start);
-    auto rng = make_random_source("prng", 3);
-    ThreadPool pool(1);
-    FrontRefinementOptions o;
-    o.rounds = 5;
-    o.children_per_round = 100;
-    o.boundary_probability = 1.0;
-    o.repair_share = repair;
-    o.bisect_share = bisect;
-    const std::size_t n = refine_front(edge, archive, o, *rng, pool);
-    return std::make_pair(n, edge.best_x0);
-  };
-  const auto split = run(0.3, 0.3), bisect_only = run(0.0, 0.6);
-  EXPECT_EQ(split, bisect_only);
+  const EdgeOutcome split = refine_edge(0.3, 0.3, 1.0), bisect_only = refine_edge(0.6, 0.0, 1.0);
+  EXPECT_EQ(split.evaluations, bisect_only.evaluations);
+  EXPECT_EQ(split.distance, bisect_only.distance);
   // The repair's share was not dropped: 40 children and 30 bisection probes a round make 350.
-  EXPECT_GT(split.first, 5u * 70u);
+  EXPECT_GT(split.evaluations, 5u * 70u);
 }
