@@ -274,7 +274,7 @@ tune::TuneConfig config_from_args(const TuneArgs& a, const std::string& rng, dou
   c.nsga2.corners = a.corners;
   c.nsga2.log_share = a.log_init;
   {
-    const std::vector<std::string> gains = {"kp", "ki", "kd"};
+    const std::vector<std::string> gains(tune::kVariableNames.begin(), tune::kVariableNames.begin() + tune::kGainCount);
     c.nsga2.log_variables.clear();
     for (const std::string& name : split_csv_line(a.log_gains)) {
       const auto at = std::find(gains.begin(), gains.end(), name);

@@ -9,6 +9,7 @@
 #include "common/hosted/step_criteria.hpp"
 #include "host/design/fractional.hpp"
 #include "host/tune/paper_table1.hpp"
+#include "host/tune/tune_config.hpp"
 
 #ifndef FOPID_VERSION
 #define FOPID_VERSION "unknown"
@@ -22,10 +23,10 @@ nlohmann::json optional_number(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
+// finalise_config() has checked that each is a gain.
 nlohmann::json log_gain_names(const std::vector<std::size_t>& variables) {
-  static const char* const names[] = {"kp", "ki", "kd"};
   nlohmann::json out = nlohmann::json::array();
-  for (const std::size_t j : variables) out.push_back(j < 3 ? names[j] : "?");
+  for (const std::size_t j : variables) out.push_back(kVariableNames.at(j));
   return out;
 }
 

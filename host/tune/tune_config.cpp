@@ -62,12 +62,12 @@ void finalise_config(TuneConfig& c) {
                                            controller_name(c.controller), 2 * dim,
                                            dim == 3 ? "kp,ki,kd" : "kp,ki,kd,lambda,mu", c.lower.size() + c.upper.size()));
   }
-  const std::vector<std::string> var = {"kp", "ki", "kd", "lambda", "mu"};
+  const std::vector<std::string> var(kVariableNames.begin(), kVariableNames.end());
   // The gains are the scale parameters of both layouts (optim::Nsga2Options::log_share); a
   // configuration that names none draws all three.
   if (c.nsga2.log_variables.empty()) c.nsga2.log_variables = {0, 1, 2};
   for (const std::size_t j : c.nsga2.log_variables) {
-    if (j > 2) throw InputError("log_variables", fmt::format("`log_variables`: {} is not a gain (kp, ki, kd)", j));
+    if (j >= kGainCount) throw InputError("log_variables", fmt::format("`log_variables`: {} is not a gain (kp, ki, kd)", j));
   }
   optim::validate_bounds(c.lower, c.upper, var);
   // What the design core can evaluate: no negative gain or order, orders at most 2.

@@ -3,6 +3,8 @@
 // FOPID, Henon source, gamultiobj operators, 200 x 150, elite 30, Pareto fraction 0.35,
 // Kp, Ki, Kd in [0, 10], lambda, mu in [0, 2], exact fractional operators, the paper's plant.
 // The crossover fraction default is MATLAB's 0.8; the paper sweeps it (see `fopid-tune study`).
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -18,6 +20,10 @@
 #include "host/tune/objective_set.hpp"
 
 namespace fopid::tune {
+
+// The decision variables in their order (a PID uses the first three, the gains).
+inline constexpr std::array<const char*, 5> kVariableNames = {"kp", "ki", "kd", "lambda", "mu"};
+inline constexpr std::size_t kGainCount = 3;
 
 struct TuneConfig {
   design::ControllerKind controller = design::ControllerKind::fopid;

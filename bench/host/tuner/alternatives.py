@@ -72,7 +72,7 @@ ALTERNATIVES = [
     (DEPLOYED, ["--log-gains", "kd"]),
     (DEPLOYED, ["--refine-relative", "0.3"]),
     (DEPLOYED, ["--refine-gaps", "0.3"]),
-    (DEPLOYED, ["--restarts", "2", "--gen", "20"]),
+    (DEPLOYED, ["--restarts", "2", "--gen", "20", "--refine", "108"]),
     (DEPLOYED, ["--gen", "110", "--refine", "39"]),
     (DEPLOYED, ["--gen", "80", "--refine", "69"]),
     (DEPLOYED, ["--gen", "60", "--refine", "89"]),
