@@ -1,5 +1,6 @@
 #include "common/hosted/atomic_file.hpp"
 #include "common/hosted/text_file.hpp"
+#include "tests/common/hosted/scratch_dir.hpp"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -30,14 +31,13 @@ int entries_in(const fs::path& dir) {
 }  // namespace
 
 TEST(AtomicFile, ReplacesContentAndLeavesNoTemporary) {
-  const fs::path dir = fs::temp_directory_path() / "fopid_atomic_test";
-  fs::create_directories(dir);
+  const fopid::test::ScratchDir scratch("fopid_atomic_test");
+  const fs::path& dir = scratch.path();
   const fs::path f = dir / "out.txt";
   fopid::hosted::write_file_atomically(f, "first\n");
   fopid::hosted::write_file_atomically(f, "second\n");
   EXPECT_EQ(content_of(f), "second\n");
   EXPECT_EQ(entries_in(dir), 1);
-  fs::remove_all(dir);
 }
 
 TEST(AtomicFile, UnwritableDirectoryIsAFileError) {
@@ -46,8 +46,8 @@ TEST(AtomicFile, UnwritableDirectoryIsAFileError) {
 }
 
 TEST(AtomicFile, UncommittedFileLeavesTheTargetAsItWas) {
-  const fs::path dir = fs::temp_directory_path() / ("fopid_atomic_partial_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fopid::test::ScratchDir scratch("fopid_atomic_partial");
+  const fs::path& dir = scratch.path();
   const fs::path f = dir / "bus.log";
   fopid::hosted::write_file_atomically(f, "old\n");
   {
@@ -56,12 +56,11 @@ TEST(AtomicFile, UncommittedFileLeavesTheTargetAsItWas) {
   }
   EXPECT_EQ(content_of(f), "old\n");
   EXPECT_EQ(entries_in(dir), 1) << "the temporary is removed";
-  fs::remove_all(dir);
 }
 
 TEST(AtomicFile, PiecesWrittenThenCommittedFormTheFile) {
-  const fs::path dir = fs::temp_directory_path() / ("fopid_atomic_pieces_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fopid::test::ScratchDir scratch("fopid_atomic_pieces");
+  const fs::path& dir = scratch.path();
   const fs::path f = dir / "log.txt";
   {
     fopid::hosted::AtomicFile out(f);
@@ -71,7 +70,6 @@ TEST(AtomicFile, PiecesWrittenThenCommittedFormTheFile) {
     out.commit();
   }
   EXPECT_EQ(content_of(f), "a\nb\n");
-  fs::remove_all(dir);
 }
 
 TEST(AtomicFile, ErrorTextOverloadReportsInsteadOfThrowing) {
@@ -81,20 +79,6 @@ TEST(AtomicFile, ErrorTextOverloadReportsInsteadOfThrowing) {
 }
 
 namespace {
-
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const char* name) : path(fs::temp_directory_path() / (std::string(name) + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  int entries() const {
-    int n = 0;
-    for ([[maybe_unused]] const auto& e : fs::directory_iterator(path)) ++n;
-    return n;
-  }
-};
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
@@ -115,8 +99,8 @@ std::string message_of(const std::function<void()>& f) {
 }  // namespace
 
 TEST(AtomicFile, AReplacedFileKeepsItsPermissionBits) {
-  TempDir d("fopid_atomic_mode");
-  const fs::path f = d.path / "secret.json";
+  fopid::test::ScratchDir d("fopid_atomic_mode");
+  const fs::path f = d.path() / "secret.json";
   fopid::hosted::write_file_atomically(f, "old\n");
   fs::permissions(f, fs::perms::owner_read | fs::perms::owner_write);
   fopid::hosted::write_file_atomically(f, "new\n");
@@ -128,24 +112,24 @@ TEST(AtomicFile, AReplacedFileKeepsItsPermissionBits) {
 }
 
 TEST(AtomicFile, ASymlinkIsWrittenThroughAndStaysALink) {
-  TempDir d("fopid_atomic_link");
-  fs::create_directories(d.path / "real");
-  fopid::hosted::write_file_atomically(d.path / "real" / "out.h", "old\n");
-  fs::create_symlink("real/out.h", d.path / "link.h");
-  fs::create_symlink("link.h", d.path / "link2.h");  // a chain of two
-  fopid::hosted::write_file_atomically(d.path / "link2.h", "new\n");
-  EXPECT_TRUE(fs::is_symlink(d.path / "link.h"));
-  EXPECT_TRUE(fs::is_symlink(d.path / "link2.h"));
-  EXPECT_EQ(slurp(d.path / "real" / "out.h"), "new\n");
-  EXPECT_EQ(d.entries(), 3);
+  fopid::test::ScratchDir d("fopid_atomic_link");
+  fs::create_directories(d.path() / "real");
+  fopid::hosted::write_file_atomically(d.path() / "real" / "out.h", "old\n");
+  fs::create_symlink("real/out.h", d.path() / "link.h");
+  fs::create_symlink("link.h", d.path() / "link2.h");  // a chain of two
+  fopid::hosted::write_file_atomically(d.path() / "link2.h", "new\n");
+  EXPECT_TRUE(fs::is_symlink(d.path() / "link.h"));
+  EXPECT_TRUE(fs::is_symlink(d.path() / "link2.h"));
+  EXPECT_EQ(slurp(d.path() / "real" / "out.h"), "new\n");
+  EXPECT_EQ(entries_in(d.path()), 3);
 }
 
 TEST(AtomicFile, ADanglingSymlinkCreatesTheFileItNames) {
-  TempDir d("fopid_atomic_dangling");
-  fs::create_symlink("made.txt", d.path / "link.txt");
-  fopid::hosted::write_file_atomically(d.path / "link.txt", "x\n");
-  EXPECT_TRUE(fs::is_symlink(d.path / "link.txt"));
-  EXPECT_EQ(slurp(d.path / "made.txt"), "x\n");
+  fopid::test::ScratchDir d("fopid_atomic_dangling");
+  fs::create_symlink("made.txt", d.path() / "link.txt");
+  fopid::hosted::write_file_atomically(d.path() / "link.txt", "x\n");
+  EXPECT_TRUE(fs::is_symlink(d.path() / "link.txt"));
+  EXPECT_EQ(slurp(d.path() / "made.txt"), "x\n");
 }
 
 TEST(AtomicFile, ACharacterDeviceIsWrittenInPlace) {
@@ -156,8 +140,8 @@ TEST(AtomicFile, ACharacterDeviceIsWrittenInPlace) {
 }
 
 TEST(AtomicFile, StdoutIsWrittenInPlaceWhateverItIs) {
-  TempDir d("fopid_atomic_stdout");
-  const fs::path f = d.path / "captured.txt";
+  fopid::test::ScratchDir d("fopid_atomic_stdout");
+  const fs::path f = d.path() / "captured.txt";
   std::fflush(stdout);
   const int saved = ::dup(1);
   const int fd = ::open(f.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -169,52 +153,52 @@ TEST(AtomicFile, StdoutIsWrittenInPlaceWhateverItIs) {
   ::close(saved);
   EXPECT_EQ(error, "(no error)");
   EXPECT_EQ(slurp(f), "to stdout\n");
-  EXPECT_EQ(d.entries(), 1) << "no temporary beside the redirected file";
+  EXPECT_EQ(entries_in(d.path()), 1) << "no temporary beside the redirected file";
 }
 
 TEST(AtomicFile, ADirectoryOrFifoIsRefusedSayingWhatItIs) {
-  TempDir d("fopid_atomic_refused");
-  fs::create_directories(d.path / "dir");
-  EXPECT_NE(message_of([&] { fopid::hosted::write_file_atomically(d.path / "dir", "x"); }).find("it is a directory"),
+  fopid::test::ScratchDir d("fopid_atomic_refused");
+  fs::create_directories(d.path() / "dir");
+  EXPECT_NE(message_of([&] { fopid::hosted::write_file_atomically(d.path() / "dir", "x"); }).find("it is a directory"),
             std::string::npos);
-  ASSERT_EQ(::mkfifo((d.path / "fifo").c_str(), 0600), 0);
-  EXPECT_NE(message_of([&] { fopid::hosted::write_file_atomically(d.path / "fifo", "x"); }).find("it is a FIFO"),
+  ASSERT_EQ(::mkfifo((d.path() / "fifo").c_str(), 0600), 0);
+  EXPECT_NE(message_of([&] { fopid::hosted::write_file_atomically(d.path() / "fifo", "x"); }).find("it is a FIFO"),
             std::string::npos);
-  EXPECT_TRUE(fs::is_directory(d.path / "dir"));
-  EXPECT_TRUE(fs::is_fifo(d.path / "fifo"));
-  EXPECT_EQ(d.entries(), 2) << "no temporary left";
+  EXPECT_TRUE(fs::is_directory(d.path() / "dir"));
+  EXPECT_TRUE(fs::is_fifo(d.path() / "fifo"));
+  EXPECT_EQ(entries_in(d.path()), 2) << "no temporary left";
 }
 
 TEST(OutputSet, AFailingMemberLeavesEveryMemberAsItWas) {
-  TempDir d("fopid_atomic_set");
-  fopid::hosted::write_file_atomically(d.path / "b1.json", "old json\n");
-  fs::create_directories(d.path / "b1.h");  // the header cannot be written
+  fopid::test::ScratchDir d("fopid_atomic_set");
+  fopid::hosted::write_file_atomically(d.path() / "b1.json", "old json\n");
+  fs::create_directories(d.path() / "b1.h");  // the header cannot be written
   fopid::hosted::OutputSet set;
-  set.add(d.path / "b1.json", "new json\n");
-  set.add(d.path / "b1.h", "new header\n");
+  set.add(d.path() / "b1.json", "new json\n");
+  set.add(d.path() / "b1.h", "new header\n");
   EXPECT_NE(message_of([&] { set.commit(); }).find("b1.h"), std::string::npos);
-  EXPECT_EQ(slurp(d.path / "b1.json"), "old json\n");
-  EXPECT_EQ(d.entries(), 2) << "no temporary left";
+  EXPECT_EQ(slurp(d.path() / "b1.json"), "old json\n");
+  EXPECT_EQ(entries_in(d.path()), 2) << "no temporary left";
 }
 
 TEST(OutputSet, AllMembersAppearTogether) {
-  TempDir d("fopid_atomic_set_ok");
+  fopid::test::ScratchDir d("fopid_atomic_set_ok");
   fopid::hosted::OutputSet set;
-  set.add(d.path / "a.csv", "a\n");
-  set.add(d.path / "b.json", "b\n");
+  set.add(d.path() / "a.csv", "a\n");
+  set.add(d.path() / "b.json", "b\n");
   set.commit();
-  EXPECT_EQ(slurp(d.path / "a.csv"), "a\n");
-  EXPECT_EQ(slurp(d.path / "b.json"), "b\n");
-  EXPECT_EQ(d.entries(), 2);
+  EXPECT_EQ(slurp(d.path() / "a.csv"), "a\n");
+  EXPECT_EQ(slurp(d.path() / "b.json"), "b\n");
+  EXPECT_EQ(entries_in(d.path()), 2);
 }
 
 TEST(AtomicFile, ATerminationSignalLeavesNoTemporary) {
-  TempDir d("fopid_atomic_signal");
+  fopid::test::ScratchDir d("fopid_atomic_signal");
   for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
-      fopid::hosted::AtomicFile f(d.path / "run.json");
+      fopid::hosted::AtomicFile f(d.path() / "run.json");
       f.write("half of it");
       ::raise(sig);
       ::_exit(0);  // not reached when the signal ends the process
@@ -223,6 +207,6 @@ TEST(AtomicFile, ATerminationSignalLeavesNoTemporary) {
     ASSERT_EQ(::waitpid(child, &status, 0), child);
     ASSERT_TRUE(WIFSIGNALED(status)) << "the signal still ends the program";
     EXPECT_EQ(WTERMSIG(status), sig);
-    EXPECT_EQ(d.entries(), 0) << "signal " << sig << " left a temporary";
+    EXPECT_EQ(entries_in(d.path()), 0) << "signal " << sig << " left a temporary";
   }
 }

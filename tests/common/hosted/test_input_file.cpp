@@ -9,6 +9,7 @@
 #include <functional>
 
 #include "common/hosted/input_error.hpp"
+#include "tests/common/hosted/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using fopid::hosted::InputError;
@@ -30,11 +31,7 @@ Refusal refusal(const std::function<void()>& f) {
   return {"", "(accepted)"};
 }
 
-fs::path scratch() {
-  const fs::path d = fs::temp_directory_path() / ("fopid_input_file_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch() { return fopid::test::process_scratch("fopid_input_file"); }
 
 }  // namespace
 

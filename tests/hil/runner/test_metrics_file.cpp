@@ -2,6 +2,7 @@
 // read back is what was put in (values chosen here, not computed by the code), an undetermined
 // metric survives as NaN, and a damaged file is refused with the field that is wrong.
 #include "hil/runner/metrics_file.hpp"
+#include "tests/common/hosted/scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,11 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using fopid::hil::MetricsRecord;
 
-fs::path scratch() {
-  const fs::path d = fs::temp_directory_path() / ("fopid_metrics_file_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch() { return fopid::test::process_scratch("fopid_metrics_file"); }
 
 std::string write(const std::string& name, const std::string& text) {
   const fs::path p = scratch() / name;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/hosted/text_file.hpp"
+#include "tests/common/hosted/scratch_dir.hpp"
 
 namespace fopid::test {
 
@@ -26,12 +27,7 @@ struct CliRun {
 
 inline std::string slurp(const std::filesystem::path& p) { return hosted::read_text_file(p).value_or(""); }
 
-// One scratch folder per test process (CTest runs each test in its own process).
-inline std::filesystem::path scratch() {
-  const auto d = std::filesystem::temp_directory_path() / ("fopid_cli_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(d);
-  return d;
-}
+inline std::filesystem::path scratch() { return process_scratch("fopid_cli_test"); }
 
 inline CliRun run(const std::string& args) {
   const auto d = scratch();
