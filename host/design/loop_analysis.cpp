@@ -1,6 +1,7 @@
 #include "host/design/loop_analysis.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -110,6 +111,41 @@ LoopMargins loop_margins(const FrequencyResponse& f, const LogGrid& grid) {
   return loop_margins(f, w, sampled(f, w));
 }
 
+namespace {
+
+// A pair of gain crossings between grid points leaves no sign change: |F| peaks above 0 dB
+// between two samples below it (or dips below between two above), as at a fold of the design
+// space, where the pair is born. Sample i being a local extremum of |F| within kNearUnity of
+// 0 dB, the extremum is refined by golden-section search on ln w over the two steps around it
+// and, if it reaches 0 dB, both crossings are located. With 20 points per decade, a smooth
+// extremum of ln|F| (curvature k per neper^2 on ln w) is at most k (ln 10 / 20)^2 / 8 off the
+// nearest sample, so 6 dB covers curvatures up to about 400: every real pole or zero contributes
+// at most 0.5, a complex pair 1 / (8 zeta^2) (zeta above 0.02).
+void add_hidden_pair(const FrequencyResponse& f, std::span<const double> w,
+                     std::span<const std::complex<double>> fw, std::size_t i,
+                     std::vector<GainCrossover>& out) {
+  constexpr double kNearUnity = 0.25;  // |F|^2: 6 dB
+  const double na = std::norm(fw[i - 1]), nb = std::norm(fw[i]), nc = std::norm(fw[i + 1]);
+  // Strict on the left, so that of two equal samples only the first counts.
+  const bool peak = nb < 1.0 && nb >= kNearUnity && nb > na && nb >= nc;
+  const bool dip = nb > 1.0 && nb <= 1.0 / kNearUnity && nb < na && nb <= nc;
+  if (!peak && !dip) return;
+  const double sign = peak ? -1.0 : 1.0;  // the search minimises
+  const auto gain_fn = [&f](double u) { return log_mag(f(std::exp(u))); };
+  const double u0 = std::log(w[i - 1]), u2 = std::log(w[i + 1]);
+  // 48 steps leave 0.618^48 of two grid steps: 1e-11 on ln w.
+  const GoldenSectionResult e = golden_section_min([&](double u) { return sign * gain_fn(u); }, u0, u2, 48);
+  if (!(e.value < 0.0)) return;  // the extremum stays on its side of 0 dB (or is NaN)
+  const double ge = sign * e.value;  // ln|F| there
+  for (const auto& [ua, ub, ga, gb] : {std::array{u0, e.x, 0.5 * std::log(na), ge},
+                                       std::array{e.x, u2, ge, 0.5 * std::log(nc)}}) {
+    const double wc = std::exp(brent_root(gain_fn, ua, ub, ga, gb, kUTol));
+    out.push_back({wc, wrap_deg(180.0 + std::arg(f(wc)) * kRad2Deg)});
+  }
+}
+
+}  // namespace
+
 LoopMargins loop_margins(const FrequencyResponse& f, std::span<const double> w,
                          std::span<const std::complex<double>> fw) {
   LoopMargins m{{}, {}, kNaN, kNaN, kNaN, kInf, kNaN};
@@ -121,6 +157,7 @@ LoopMargins loop_margins(const FrequencyResponse& f, std::span<const double> w,
   for (std::size_t i = 1; i < n; ++i) {
     const std::complex<double> a = fw[i - 1], b = fw[i];
     const double na = std::norm(a), nb = std::norm(b);
+    if (i + 1 < n) add_hidden_pair(f, w, fw, i, m.gain_crossovers);
     if ((na < 1.0) != (nb < 1.0)) {
       const double u0 = std::log(w[i - 1]), u1 = std::log(w[i]);
       const double u = brent_root(gain_fn, u0, u1, 0.5 * std::log(na), 0.5 * std::log(nb), kUTol);

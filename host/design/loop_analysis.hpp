@@ -4,9 +4,11 @@
 //
 // Method: F is sampled on a logarithmic grid; every sign change of ln|F| (gain crossover) and of
 // arg(-F) away from a +-180 degree wrap (phase crossover) brackets one crossing, which is then
-// refined by Brent's method on u = ln w to |du| <= 1e-10 (1e-10 relative in w). Crossings closer
-// together than one grid step (1/points_per_decade decade) in the same pair can be missed; the
-// default 20 points per decade resolves the paper's 1.9 / 2.5 rad/s double crossing.
+// refined by Brent's method on u = ln w to |du| <= 1e-10 (1e-10 relative in w). A pair of gain
+// crossings between neighbouring samples (|F| peaking just above 0 dB between two samples below
+// it, as where a design gains a crossover) is found by refining each local extremum of |F|
+// within 6 dB of 0 dB; two phase crossings closer together than one grid step
+// (1/points_per_decade decade) can still be missed.
 #include <complex>
 #include <functional>
 #include <span>

@@ -58,6 +58,67 @@ TEST(LoopMargins, SeveralCrossingsAreAllFound) {
   for (const auto& c : m.gain_crossovers) EXPECT_NEAR(std::abs(l(c.w_rad_s)), 1.0, 1e-9);
 }
 
+// A band-pass g (2 zeta w0 s) / (s^2 + 2 zeta w0 s + w0^2) peaks at exactly g with phase 0 at w0.
+// With w0 midway (on ln w) between two samples of the default grid and g just above 1, every
+// sample is below 0 dB: the two crossings lie between neighbouring samples. They are where
+// x - 1/x = +-2 zeta sqrt(g^2 - 1), x = w / w0, with phase 90 - atan2(2 zeta x, 1 - x^2).
+struct HiddenBump {
+  double g, zeta = 0.5;
+  double w0 = 10.0 * std::pow(10.0, 0.025);  // between the samples at 10 and 10^1.05 rad/s
+  cd operator()(double w) const {
+    const cd s{0.0, w};
+    return g * 2.0 * zeta * w0 * s / (s * s + 2.0 * zeta * w0 * s + w0 * w0);
+  }
+  double crossing(double sign) const {
+    const double d = sign * 2.0 * zeta * std::sqrt(g * g - 1.0);
+    return w0 * 0.5 * (d + std::sqrt(d * d + 4.0));
+  }
+  double pm_deg(double w) const {
+    const double x = w / w0;
+    return 180.0 + 90.0 - std::atan2(2.0 * zeta * x, 1.0 - x * x) * 180.0 / std::numbers::pi;
+  }
+};
+
+double largest_sample(const fd::FrequencyResponse& f) {
+  double best = 0.0;
+  for (const double w : fd::log_grid({})) best = std::max(best, std::abs(f(w)));
+  return best;
+}
+
+TEST(LoopMargins, APairOfCrossingsBetweenTwoSamplesIsFound) {
+  const HiddenBump bump{1.002};
+  ASSERT_LT(largest_sample(bump), 1.0) << "the pair must be hidden from the grid for this test to mean anything";
+  const fd::LoopMargins m = fd::loop_margins(bump);
+  ASSERT_EQ(m.gain_crossovers.size(), 2u);
+  const double lo = bump.crossing(-1.0), hi = bump.crossing(1.0);
+  EXPECT_NEAR(m.gain_crossovers[0].w_rad_s, lo, 1e-9 * lo);
+  EXPECT_NEAR(m.gain_crossovers[1].w_rad_s, hi, 1e-9 * hi);
+  EXPECT_NEAR(m.wgc_rad_s, hi, 1e-9 * hi);
+  // PM wraps into (-180, 180]: just above w0 the phase is slightly negative, PM just below 180.
+  EXPECT_NEAR(m.pm_deg, bump.pm_deg(hi), 1e-6);
+  EXPECT_NEAR(m.gain_crossovers[0].pm_deg, bump.pm_deg(lo) - 360.0, 1e-6);
+}
+
+TEST(LoopMargins, APairOfCrossingsBetweenTwoSamplesAboveUnityIsFound) {
+  // 1 / bump dips below 0 dB between samples above it: the same two crossings.
+  const HiddenBump bump{1.002};
+  const auto dip = [&bump](double w) { return 1.0 / bump(w); };
+  ASSERT_LT(largest_sample(bump), 1.0) << "every sample of the dip must be above 0 dB";
+  const fd::LoopMargins m = fd::loop_margins(dip);
+  ASSERT_EQ(m.gain_crossovers.size(), 2u);
+  const double lo = bump.crossing(-1.0), hi = bump.crossing(1.0);
+  EXPECT_NEAR(m.gain_crossovers[0].w_rad_s, lo, 1e-9 * lo);
+  EXPECT_NEAR(m.gain_crossovers[1].w_rad_s, hi, 1e-9 * hi);
+}
+
+TEST(LoopMargins, ABumpThatStaysBelowUnityHasNoCrossing) {
+  for (const double g : {0.999, 0.6, 0.1}) {
+    const fd::LoopMargins m = fd::loop_margins(HiddenBump{g});
+    EXPECT_TRUE(m.gain_crossovers.empty()) << g;
+    EXPECT_TRUE(std::isnan(m.wgc_rad_s)) << g;
+  }
+}
+
 TEST(SensitivityPeak, MatchesDenseSearch) {
   const auto l = [](double w) { const cd s{0.0, w}; return 4.0 / ((s + 1.0) * (s + 1.0) * (s + 1.0)); };
   const fd::SensitivityPeak sp = fd::sensitivity_peak(l);
