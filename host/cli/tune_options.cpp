@@ -222,8 +222,8 @@ void apply_tune_preset(const CLI::App& cmd, TuneArgs& a) {
     if (cmd.count("--refine-repair") == 0) a.refine_repair = 0.3;
     // Its front has no FOPID branch at small kd to reach (kd of 0.05 to 0.1 is within SBX's reach)
     // but runs at kp and ki near 0 from 0 to 38 rad/s: half the initial population drawn
-    // log-uniform in kp and ki, kd uniform, kept every seed of 1..50 on the front's high phase-margin
-    // end; with kd drawn log-uniform too the noise-cap end (kd 0.3 to 1.9) lost instead.
+    // log-uniform in kp and ki, kd uniform, keeps every seed of 1..60 on the front's high
+    // phase-margin end; drawing kd log-uniform too did not raise the worst seed.
     if (a.controller == "fopid") {
       if (cmd.count("--log-init") == 0) a.log_init = 0.5;
       if (cmd.count("--log-gains") == 0) a.log_gains = "kp,ki";

@@ -59,8 +59,9 @@
 // that moved: `bisect_steps` probes each (default 6), keeping the feasible end, so a search ends
 // within 2^-bisect_steps of the step from the feasible set's edge. Where the front's points are
 // folds (the deployed FOPID's highest phase margins, where |L| just touches 0 dB and the phase
-// margin falls steeply with the distance from that edge) 12 probes hold more of its area than 6
-// (seed table in host/tune/README.md). Searches start from eligible
+// margin falls with the square root of the distance from that edge) each probe gains less than
+// on a smooth edge; 12 and 6 probes tie there (alternatives table in host/tune/README.md).
+// Searches start from eligible
 // children in random order, one batch per probe; every probe is offered to the archive. Where a
 // front's stretch ends on such an edge (the AVR PID's branch that starts where kp = ki = 0 and kd
 // just gives the loop a gain crossover, the phase margin rising steeply towards it), one-variable
