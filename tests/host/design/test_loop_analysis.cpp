@@ -85,15 +85,22 @@ double largest_sample(const fd::FrequencyResponse& f) {
   return best;
 }
 
-TEST(LoopMargins, APairOfCrossingsBetweenTwoSamplesIsFound) {
-  const HiddenBump bump{1.002};
-  ASSERT_LT(largest_sample(bump), 1.0) << "the pair must be hidden from the grid for this test to mean anything";
-  const fd::LoopMargins m = fd::loop_margins(bump);
+// Margins that hold exactly the bump's two crossings (of the bump or of its inverse).
+void expect_the_bumps_crossings(const fd::LoopMargins& m, const HiddenBump& bump) {
   ASSERT_EQ(m.gain_crossovers.size(), 2u);
   const double lo = bump.crossing(-1.0), hi = bump.crossing(1.0);
   EXPECT_NEAR(m.gain_crossovers[0].w_rad_s, lo, 1e-9 * lo);
   EXPECT_NEAR(m.gain_crossovers[1].w_rad_s, hi, 1e-9 * hi);
   EXPECT_NEAR(m.wgc_rad_s, hi, 1e-9 * hi);
+}
+
+TEST(LoopMargins, APairOfCrossingsBetweenTwoSamplesIsFound) {
+  const HiddenBump bump{1.002};
+  ASSERT_LT(largest_sample(bump), 1.0) << "the pair must be hidden from the grid for this test to mean anything";
+  const fd::LoopMargins m = fd::loop_margins(bump);
+  expect_the_bumps_crossings(m, bump);
+  ASSERT_EQ(m.gain_crossovers.size(), 2u);
+  const double lo = bump.crossing(-1.0), hi = bump.crossing(1.0);
   // PM wraps into (-180, 180]: just above w0 the phase is slightly negative, PM just below 180.
   EXPECT_NEAR(m.pm_deg, bump.pm_deg(hi), 1e-6);
   EXPECT_NEAR(m.gain_crossovers[0].pm_deg, bump.pm_deg(lo) - 360.0, 1e-6);
@@ -104,11 +111,7 @@ TEST(LoopMargins, APairOfCrossingsBetweenTwoSamplesAboveUnityIsFound) {
   const HiddenBump bump{1.002};
   const auto dip = [&bump](double w) { return 1.0 / bump(w); };
   ASSERT_LT(largest_sample(bump), 1.0) << "every sample of the dip must be above 0 dB";
-  const fd::LoopMargins m = fd::loop_margins(dip);
-  ASSERT_EQ(m.gain_crossovers.size(), 2u);
-  const double lo = bump.crossing(-1.0), hi = bump.crossing(1.0);
-  EXPECT_NEAR(m.gain_crossovers[0].w_rad_s, lo, 1e-9 * lo);
-  EXPECT_NEAR(m.gain_crossovers[1].w_rad_s, hi, 1e-9 * hi);
+  expect_the_bumps_crossings(fd::loop_margins(dip), bump);
 }
 
 TEST(LoopMargins, ABumpThatStaysBelowUnityHasNoCrossing) {
