@@ -121,11 +121,10 @@ namespace {
 // extremum of ln|F| (curvature k per neper^2 on ln w) is at most k (ln 10 / 20)^2 / 8 off the
 // nearest sample, so 6 dB covers curvatures up to about 400: every real pole or zero contributes
 // at most 0.5, a complex pair 1 / (8 zeta^2) (zeta above 0.02).
-void add_hidden_pair(const FrequencyResponse& f, std::span<const double> w,
-                     std::span<const std::complex<double>> fw, std::size_t i,
-                     std::vector<GainCrossover>& out) {
+// na, nb, nc are |F|^2 at samples i - 1, i, i + 1.
+void add_hidden_pair(const FrequencyResponse& f, std::span<const double> w, std::size_t i, double na, double nb,
+                     double nc, std::vector<GainCrossover>& out) {
   constexpr double kNearUnity = 0.25;  // |F|^2: 6 dB
-  const double na = std::norm(fw[i - 1]), nb = std::norm(fw[i]), nc = std::norm(fw[i + 1]);
   // Strict on the left, so that of two equal samples only the first counts.
   const bool peak = nb < 1.0 && nb >= kNearUnity && nb > na && nb >= nc;
   const bool dip = nb > 1.0 && nb <= 1.0 / kNearUnity && nb < na && nb <= nc;
@@ -154,10 +153,12 @@ LoopMargins loop_margins(const FrequencyResponse& f, std::span<const double> w,
   const std::size_t n = w.size();
   // Bracketing uses sign tests only (|F|^2 - 1, Im F); logarithms and arguments are computed
   // for the few brackets found, because this loop runs over every grid point of every evaluation.
+  // na, nb, nc: |F|^2 of samples i - 1, i and i + 1, each computed once.
+  double na = n > 0 ? std::norm(fw[0]) : 0.0, nb = n > 1 ? std::norm(fw[1]) : 0.0;
   for (std::size_t i = 1; i < n; ++i) {
     const std::complex<double> a = fw[i - 1], b = fw[i];
-    const double na = std::norm(a), nb = std::norm(b);
-    if (i + 1 < n) add_hidden_pair(f, w, fw, i, m.gain_crossovers);
+    const double nc = i + 1 < n ? std::norm(fw[i + 1]) : kNaN;
+    if (i + 1 < n) add_hidden_pair(f, w, i, na, nb, nc, m.gain_crossovers);
     if ((na < 1.0) != (nb < 1.0)) {
       const double u0 = std::log(w[i - 1]), u1 = std::log(w[i]);
       const double u = brent_root(gain_fn, u0, u1, 0.5 * std::log(na), 0.5 * std::log(nb), kUTol);
@@ -175,6 +176,8 @@ LoopMargins loop_margins(const FrequencyResponse& f, std::span<const double> w,
         m.phase_crossovers.push_back({wp, -20.0 * std::log10(std::abs(f(wp)))});
       }
     }
+    na = nb;
+    nb = nc;
   }
   if (!m.gain_crossovers.empty()) {
     m.wgc_rad_s = m.gain_crossovers.back().w_rad_s;

@@ -30,7 +30,8 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
-// One scratch folder for the whole test process, removed at exit.
+// One scratch folder for the whole test process, removed at exit; the first call's prefix names it
+// (each test file calls it with one prefix).
 inline const std::filesystem::path& process_scratch(const std::string& prefix) {
   static const ScratchDir dir(prefix);
   return dir.path();

@@ -14,6 +14,7 @@
 
 #include "common/runtime/controller.hpp"
 #include "paper_designs.hpp"
+#include "tests/common/hosted/scratch_dir.hpp"
 
 namespace fr = fopid::realize;
 namespace rt = fopid::runtime;
@@ -69,12 +70,8 @@ std::vector<fr::EmitItem> items(fr::Realization r) {
 }
 
 struct Workdir {
-  fs::path dir;
-  Workdir() {
-    dir = fs::temp_directory_path() / ("fopid_emit_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-  }
-  ~Workdir() { fs::remove_all(dir); }
+  fopid::test::ScratchDir scratch{"fopid_emit"};
+  fs::path dir = scratch.path();
   void write(const std::string& name, const std::string& text) const { std::ofstream(dir / name) << text; }
 };
 
